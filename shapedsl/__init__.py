@@ -1,0 +1,1 @@
+"""shapedsl: a DSL compiler and sandboxed interpreter for LLM-authored shape libraries."""

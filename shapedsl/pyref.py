@@ -1,0 +1,56 @@
+"""CPython reference for the default ops, for differential tests and for users who want to run
+a library in plain Python.  ``namespace()`` returns globals in which a shapedsl library runs
+under CPython exactly as the language defines it; the prelude is the DSL's own stdlib file.
+"""
+from __future__ import annotations
+
+import math
+import random
+import typing
+
+from shapedsl.stdlib import prelude_source
+
+_FIELDS = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
+
+
+class _Box:
+    __slots__ = _FIELDS
+
+    def __init__(self, width, height, depth, x_pos, y_pos, z_pos):
+        for k, v in zip(_FIELDS, (width, height, depth, x_pos, y_pos, z_pos)):
+            object.__setattr__(self, k, v)
+
+    def __setattr__(self, key, value):
+        raise AttributeError(f"{type(self).__name__} is read-only")
+
+    @property
+    def dimensions(self):
+        return (self.width, self.height, self.depth)
+
+    @property
+    def position(self):
+        return (self.x_pos, self.y_pos, self.z_pos)
+
+    def __repr__(self):
+        vals = ", ".join(repr(getattr(self, k)) for k in _FIELDS)
+        return f"{type(self).__name__}({vals})"
+
+
+class Part(_Box):
+    __slots__ = ("name",)
+
+    def __init__(self, width, height, depth, x_pos, y_pos, z_pos, name=None):
+        super().__init__(width, height, depth, x_pos, y_pos, z_pos)
+        object.__setattr__(self, "name", name)
+
+
+class CoordFrame(_Box):
+    __slots__ = ()
+
+
+def namespace() -> dict:
+    """Fresh globals with Part, CoordFrame, make_part, group_parts, List, math, random."""
+    ns: dict = {"Part": Part, "CoordFrame": CoordFrame, "__name__": "shapedsl_library"}
+    exec(compile(prelude_source(), "<prelude>", "exec"), ns)
+    ns.update({"math": math, "random": random, "List": typing.List})
+    return ns
