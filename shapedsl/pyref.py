@@ -44,6 +44,12 @@ class Part(_Box):
         object.__setattr__(self, "name", name)
 
 
+    def __repr__(self):
+        vals = ", ".join(repr(getattr(self, k)) for k in _FIELDS)
+        name = f", name={self.name!r}" if self.name is not None else ""
+        return f"Part({vals}{name})"
+
+
 class CoordFrame(_Box):
     __slots__ = ()
 

@@ -1,0 +1,92 @@
+"""The ``shapedsl`` command: a thin layer over the library.  Reports own the exit codes:
+0 success, 1 the input has errors, 2 usage or I/O errors.  No command prints a traceback for
+bad input; an unexpected internal error prints one line and exits 3."""
+from __future__ import annotations
+
+import json
+import sys
+from pathlib import Path
+
+import click
+
+from shapedsl.diagnostics import ShapeDSLError
+
+
+def _fail(message: str, code: int = 2):
+    click.echo(f"shapedsl: {message}", err=True)
+    sys.exit(code)
+
+
+class _Group(click.Group):
+    def invoke(self, ctx):
+        try:
+            return super().invoke(ctx)
+        except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException, SystemExit):
+            raise
+        except ShapeDSLError as exc:
+            click.echo(exc.render(), err=True)
+            sys.exit(1)
+        except KeyboardInterrupt:
+            _fail("interrupted", 130)
+        except Exception as exc:  # pragma: no cover - a bug in shapedsl, not in the input
+            _fail(f"internal error: {type(exc).__name__}: {exc} (please report this)", 3)
+
+
+@click.group(cls=_Group)
+@click.version_option(package_name="shapedsl")
+def main():
+    """shapedsl: compile, check and run LLM-authored shape libraries."""
+
+
+@main.command()
+@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.option("--json", "as_json", is_flag=True, help="Print one versioned JSON document on stdout.")
+@click.option("--probes", default=8, show_default=True, type=click.IntRange(0, 1000),
+              help="Seeded random parameter sets per function (besides the defaults).")
+@click.option("--seed", default=0, show_default=True, type=int, help="Seed for the probe parameter sets.")
+def check(files, as_json, probes, seed):
+    """Check library files: syntax, subset, names, doc-strings, and dynamic probes."""
+    from shapedsl.check import check_files
+    report = check_files(list(files), probes=probes, seed=seed)
+    if as_json:
+        click.echo(json.dumps(report.to_json(), indent=2))
+    else:
+        click.echo(report.render())
+    sys.exit(report.exit_code)
+
+
+@main.command()
+@click.argument("file", type=click.Path(dir_okay=False))
+@click.option("--function", "-f", "function", default=None, help="Library function to call (default: program()).")
+@click.option("--frame", default="1,1,1,0,0,0", show_default=True,
+              help="CoordFrame for --function: width,height,depth,x,y,z.")
+@click.option("--param", "-p", multiple=True, help="name=value (a Python literal), repeatable.")
+@click.option("--seed", default=0, show_default=True, type=int, help="Seed of this run's random generator.")
+def run(file, function, frame, param, seed):
+    """Run a program (or one library function) and print its parts as JSON."""
+    import ast
+
+    from shapedsl.library import load_library, load_program
+    from shapedsl.values import CoordFrame
+    kwargs = {}
+    for item in param:
+        if "=" not in item:
+            _fail(f"--param expects name=value, got {item!r}")
+        k, v = item.split("=", 1)
+        try:
+            kwargs[k.strip()] = ast.literal_eval(v.strip())
+        except (ValueError, SyntaxError):
+            kwargs[k.strip()] = v.strip()
+    if function is None:
+        parts = load_program(file).execute(seed=seed)
+    else:
+        try:
+            cf = CoordFrame(*[float(x) for x in frame.split(",")])
+        except (ValueError, TypeError):
+            _fail(f"--frame expects six comma-separated numbers, got {frame!r}")
+        parts = load_library(file).call(function, cf, seed=seed, **kwargs)
+    click.echo(json.dumps({"parts": [p.to_json() for p in parts]}, indent=1))
+
+
+if __name__ == "__main__":  # pragma: no cover
+    main()

@@ -1,0 +1,380 @@
+"""The embedding API: load libraries and programs, inspect signatures, call functions.
+
+>>> lib = compile_library(source, filename="lib.py")
+>>> lib.functions["sled_base"].signature
+>>> parts = lib.call("sled_base", CoordFrame(0.5, 0.4, 0.5, 0, -0.3, 0), leg_size=0.08)
+
+Every call runs in a fresh :class:`~shapedsl.interp.Interpreter` under :class:`Limits`;
+arguments are copied in and results validated on the way out, so nothing a library does can
+reach the caller's objects, and every failure is a :class:`ShapeDSLError` subclass.
+"""
+from __future__ import annotations
+
+import functools
+import math
+import os
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any, Callable, Optional
+
+from shapedsl import builtins as B
+from shapedsl import ir
+from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
+                                  error)
+from shapedsl.docstring import DocString, parse_docstring
+from shapedsl.interp import Interpreter, ModuleState, UserFunction
+from shapedsl.ir import T
+from shapedsl.limits import DEFAULT_LIMITS, Limits
+from shapedsl.lower import Lowerer, _Fatal, _Scope, lower_module
+from shapedsl.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.stdlib import prelude_source
+from shapedsl.values import FIELDS, CoordFrame, Part
+
+NO_DEFAULT = object()
+
+
+@dataclass(frozen=True)
+class ParamInfo:
+    name: str
+    type: T
+    annotation: Optional[str]
+    default: Any = NO_DEFAULT
+    options: tuple[str, ...] = ()                 # enum options (str parameters)
+    range: Optional[tuple[float, float]] = None   # documented range
+    doc: Optional[str] = None
+
+    @property
+    def has_default(self) -> bool:
+        return self.default is not NO_DEFAULT
+
+
+@dataclass(frozen=True)
+class Signature:
+    params: tuple[ParamInfo, ...]
+    returns: Optional[str]
+
+    @property
+    def frame_param(self) -> Optional[ParamInfo]:
+        return self.params[0] if self.params and self.params[0].type is T.FRAME else None
+
+    @property
+    def shape_params(self) -> tuple[ParamInfo, ...]:
+        """The parameters after the frame: what programs set and probes vary."""
+        return self.params[1:] if self.frame_param else self.params
+
+    def __str__(self) -> str:
+        def one(p: ParamInfo) -> str:
+            s = p.name + (f": {p.annotation}" if p.annotation else "")
+            return s + (f" = {p.default!r}" if p.has_default else "")
+        return "(" + ", ".join(one(p) for p in self.params) + ")" + (f" -> {self.returns}" if self.returns else "")
+
+
+@dataclass(frozen=True)
+class FunctionInfo:
+    name: str
+    kind: str                      # "library" | "sampler" | "helper" | "program"
+    signature: Signature
+    doc: Optional[DocString]
+    span: Span
+    defn: ir.FunctionDef
+    valid_options_ir: Optional[tuple] = None   # lowered Valid-options expressions
+    tier: str = "subset"
+
+
+def _kind_of(defn: ir.FunctionDef) -> str:
+    if defn.name == "sample_shape":
+        return "sampler"
+    if defn.name == "program":
+        return "program"
+    if defn.params and defn.params[0].type is T.FRAME and (defn.returns or "").replace(" ", "") in (
+            "List[Part]", "list[Part]", "list", "List"):
+        return "library"
+    return "helper"
+
+
+def copy_in(value):
+    """Copy caller data into a run: lists and dicts are rebuilt; everything else is immutable."""
+    if isinstance(value, list):
+        return [copy_in(v) for v in value]
+    if isinstance(value, tuple):
+        return tuple(copy_in(v) for v in value)
+    if isinstance(value, dict):
+        return {copy_in(k): copy_in(v) for k, v in value.items()}
+    if isinstance(value, (CoordFrame, Part, int, float, str, bool, type(None))):
+        if isinstance(value, float) and not math.isfinite(value):
+            raise ShapeDSLError(f"argument {value!r} is not finite",
+                                [error("SD304", Span.unknown(), f"argument {value!r} is not finite")])
+        return value
+    if all(hasattr(value, k) for k in FIELDS):      # a CoordFrame-like object from another library
+        return to_frame(value)
+    raise ShapeDSLError(f"argument of type {type(value).__name__} cannot be passed to a shapedsl function")
+
+
+def to_frame(cf) -> CoordFrame:
+    if isinstance(cf, CoordFrame):
+        vals = cf.as_tuple()
+    elif isinstance(cf, (list, tuple)) and len(cf) == 6:
+        vals = tuple(cf)
+    elif all(hasattr(cf, k) for k in FIELDS):
+        vals = tuple(getattr(cf, k) for k in FIELDS)
+    else:
+        raise ShapeDSLError(f"expected a CoordFrame, got {type(cf).__name__}")
+    for k, v in zip(FIELDS, vals):
+        if type(v) not in (int, float) or not math.isfinite(v):
+            raise ShapeDSLError(f"CoordFrame.{k} must be a finite number, got {v!r}")
+    return CoordFrame(*vals)
+
+
+def validate_parts(result, where: str, span: Span | None = None) -> list[Part]:
+    """A function's output must be a list of finite, positive-size parts."""
+    if not isinstance(result, list):
+        raise InvalidOutputError(f"{where} returned {type(result).__name__}, not a list of parts", span)
+    for i, p in enumerate(result):
+        if not isinstance(p, Part):
+            raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
+        label = f"part {i}" + (f" ('{p.name}')" if p.name else "")
+        for k, v in zip(FIELDS, p.as_tuple()):
+            if type(v) not in (int, float):
+                raise InvalidOutputError(f"{where}: {label} has {k} of type {type(v).__name__}", span)
+            if not math.isfinite(v):
+                raise InvalidOutputError(f"{where}: {label} has non-finite {k} = {v!r}", span)
+        for k in FIELDS[:3]:
+            v = getattr(p, k)
+            if v <= 0:
+                raise InvalidOutputError(f"{where}: {label} has {k} = {v!r} (sizes must be > 0)", span)
+    return list(result)
+
+
+# ----------------------------------------------------------------- building modules
+@functools.lru_cache(maxsize=1)
+def _prelude() -> ModuleState:
+    text, tree = parse_source(prelude_source(), "<prelude>")
+    low = Lowerer("<prelude>", text)
+    low.prelude = True
+    module = low.module(tree)
+    if any(d.is_error for d in low.diags):  # pragma: no cover - the prelude is ours
+        raise CompileError.from_diagnostics(low.diags)
+    return Interpreter().init_module(module, {})
+
+
+def _base_globals(module: ir.Module) -> dict:
+    prelude = _prelude()
+    g = {"make_part": prelude.globals["make_part"], "group_parts": prelude.globals["group_parts"]}
+    for bound, mod, attr in module.imports:
+        facade = B.MODULES[mod]
+        g[bound] = facade if attr is None else facade.attrs[attr]
+    return g
+
+
+@dataclass
+class BuildResult:
+    module: Optional[ir.Module]
+    diagnostics: list[Diagnostic]
+    source: str = ""
+    imported: dict[str, "Library"] = field(default_factory=dict)
+
+
+def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS,
+                 search_dirs: tuple[Path, ...] = ()) -> BuildResult:
+    """Parse and lower, collecting every diagnostic (used by ``check`` and the loaders)."""
+    imported: dict[str, Library] = {}
+
+    def resolve(name: str, span: Span):
+        lib = _find_import(name, search_dirs, limits, span, diags)
+        if lib is None:
+            return None
+        imported[name] = lib
+        return set(lib.state.globals)
+
+    diags: list[Diagnostic] = []
+    try:
+        text, tree = parse_source(data, filename, limits)
+        module, low_diags = lower_module(tree, filename, text, limits, resolve if search_dirs else None)
+    except CompileError as exc:
+        return BuildResult(None, diags + list(exc.diagnostics))
+    return BuildResult(module, diags + low_diags, text, imported)
+
+
+def _find_import(name: str, search_dirs, limits, span: Span, diags: list) -> Optional["Library"]:
+    for d in search_dirs:
+        candidate = Path(d) / f"{name}.py"
+        if candidate.is_file():
+            try:
+                return load_library(candidate, limits=limits)
+            except ShapeDSLError as exc:
+                diags.append(error("SD601", span, f"{candidate} does not load: {exc}"))
+                return None
+    diags.append(error("SD601", span, f"cannot find {name}.py (looked in "
+                       + ", ".join(str(d) for d in search_dirs) + ")"))
+    return None
+
+
+class Library:
+    """A loaded library (or program): functions with signatures and doc-strings, callable."""
+
+    def __init__(self, built: BuildResult, filename: str, limits: Limits):
+        self.filename = filename
+        self.source = built.source
+        self.module = built.module
+        self.limits = limits
+        self.diagnostics: tuple[Diagnostic, ...] = tuple(built.diagnostics)
+        g = _base_globals(self.module)
+        for name, lib in built.imported.items():
+            for mod, names, _ in self.module.library_imports:
+                if mod == name:
+                    for n in names:
+                        g[n] = lib.state.globals[n]
+        self.state = Interpreter(limits).init_module(self.module, g)
+        self.functions: dict[str, FunctionInfo] = {}
+        extra: list[Diagnostic] = []
+        for name, defn in self.module.functions.items():
+            fn = self.state.globals[name]
+            self.functions[name] = _function_info(defn, fn, self.module, extra)
+        self.diagnostics += tuple(extra)
+
+    def __repr__(self) -> str:
+        return f"<shapedsl.Library {self.filename}: {', '.join(self.functions)}>"
+
+    @property
+    def library_functions(self) -> dict[str, FunctionInfo]:
+        return {n: f for n, f in self.functions.items() if f.kind == "library"}
+
+    def call_raw(self, name: str, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None, **kwargs):
+        """Call any function; returns whatever it returns (copied in, not validated)."""
+        if name not in self.functions:
+            raise ShapeDSLError(f"{self.filename} has no function '{name}'"
+                                + (f" (it has: {', '.join(self.functions)})" if self.functions else ""))
+        fn = self.state.globals[name]
+        interp = Interpreter(limits or self.limits, seed=seed)
+        return interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
+
+    def call(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
+             **kwargs) -> list[Part]:
+        """Call a library function or sampler on a frame; returns validated parts.
+
+        ``seed`` seeds this call's own ``random`` generator: ``random`` then behaves exactly as
+        after ``random.seed(seed)`` in CPython.  Host ``random`` state is never touched.
+        """
+        info = self.functions.get(name)
+        if info is None:
+            return self.call_raw(name)  # raises the "no function" error
+        call_args = list(args)
+        if cf is not None:
+            call_args.insert(0, to_frame(cf))
+        result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
+        return validate_parts(result, f"{name}()", info.span)
+
+    def valid_options(self, name: str, **params) -> Optional[list[int]]:
+        """Evaluate a function's documented Valid options for these parameter values."""
+        info = self.functions[name]
+        if info.valid_options_ir is None:
+            return None
+        values = {p.name: p.default for p in info.signature.params if p.has_default}
+        values.update(params)
+        interp = Interpreter(self.limits)
+        return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options") for e in info.valid_options_ir]
+
+
+def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, diags: list) -> FunctionInfo:
+    doc = parse_docstring(defn.docstring, defn.doc_line) if defn.docstring else None
+    defaults = iter(fn.defaults)
+    n_required = len(defn.params) - len(fn.defaults)
+    params = []
+    for i, p in enumerate(defn.params):
+        default = next(defaults) if i >= n_required else NO_DEFAULT
+        pdoc = doc.params.get(p.name) if doc else None
+        params.append(ParamInfo(p.name, p.type, p.annotation, default,
+                                pdoc.options if pdoc and p.type is T.STR else (),
+                                pdoc.range if pdoc else None, pdoc.text if pdoc else None))
+    vo_ir = None
+    if doc is not None and doc.valid_options is not None:
+        vo_ir = _lower_valid_options(doc, defn, module, diags)
+    return FunctionInfo(defn.name, _kind_of(defn), Signature(tuple(params), defn.returns), doc,
+                        defn.name_span, defn, vo_ir)
+
+
+def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module, diags: list):
+    out = []
+    for text, line in doc.valid_options:
+        span = Span(module.filename, line, 1)
+        try:
+            tree = parse_text(text + "\n", module.filename, start="eval_input")
+            check_tree_shape(tree, module.filename)
+            low = Lowerer(module.filename, text)
+            low.globals = set(module.functions) | {c.targets[0].id for c in module.constants
+                                                   if isinstance(c.targets[0], ir.Name)}
+            low.scopes.append(_Scope({p.name for p in defn.params}, True, qualname=defn.name))
+            low.offset = (line, 1)
+            expr = low.testlist(tree.children[0])
+        except (CompileError, _Fatal) as exc:
+            msgs = [d.message for d in getattr(exc, "diagnostics", ())] + [d.message for d in low.diags] \
+                if isinstance(exc, _Fatal) else [d.message for d in exc.diagnostics]
+            diags.append(error("SD405", span, f"Valid options entry {text!r} of {defn.name} is not an expression"
+                               + (f": {msgs[0]}" if msgs else "")))
+            return None
+        out.append(expr)
+    return tuple(out)
+
+
+def compile_library(source: bytes | str, filename: str = "<library>", limits: Limits = DEFAULT_LIMITS,
+                    search_dirs: tuple = ()) -> Library:
+    """Compile library source; raises CompileError if it has errors (warnings are kept)."""
+    built = build_module(source, filename, limits, tuple(Path(d) for d in search_dirs))
+    if built.module is None or any(d.is_error for d in built.diagnostics):
+        raise CompileError.from_diagnostics(built.diagnostics)
+    return Library(built, filename, limits)
+
+
+def read_file(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> bytes:
+    p = Path(path)
+    try:
+        with open(p, "rb") as fh:
+            data = fh.read(limits.max_source_bytes + 1)
+    except OSError as exc:
+        raise ShapeDSLError(f"{p}: cannot read: {exc.strerror or exc}",
+                            [error("SD007", Span(str(p), 1, 1), f"cannot read: {exc.strerror or exc}")]) from None
+    return data
+
+
+_LIB_CACHE: dict[tuple[str, float, int, Limits], Library] = {}
+
+
+def load_library(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> Library:
+    """Load a library file (cached by path and modification time)."""
+    p = Path(path)
+    try:
+        st = p.stat()
+        key = (str(p.resolve()), st.st_mtime, st.st_size, limits)
+    except OSError:
+        key = None
+    if key is not None and key in _LIB_CACHE:
+        return _LIB_CACHE[key]
+    lib = compile_library(read_file(p, limits), str(path), limits, search_dirs=(p.parent, p.parent.parent))
+    if key is not None:
+        _LIB_CACHE[key] = lib
+    return lib
+
+
+class Program:
+    """A shape program: ``program()`` calling library functions; ``execute()`` runs it."""
+
+    def __init__(self, lib: Library):
+        self.library = lib
+        if "program" not in lib.functions:
+            raise CompileError.from_diagnostics([error("SD603", Span(lib.filename, 1, 1),
+                                                       "no program() function in this file")])
+        self.filename = lib.filename
+
+    def execute(self, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None) -> list[Part]:
+        result = self.library.call_raw("program", *args, seed=seed, limits=limits)
+        return validate_parts(result, "program()", self.library.functions["program"].span)
+
+
+def load_program(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> Program:
+    p = Path(path)
+    return Program(compile_library(read_file(p, limits), str(path), limits, search_dirs=(p.parent, p.parent.parent)))
+
+
+def compile_program(source: bytes | str, filename: str = "<program>", search_dirs: tuple = (),
+                    limits: Limits = DEFAULT_LIMITS) -> Program:
+    return Program(compile_library(source, filename, limits, search_dirs=search_dirs))

@@ -1,0 +1,889 @@
+"""Stage 2: lark parse tree → IR, in one visitor.
+
+Each grammar rule the language accepts has a handler (``_e_<rule>`` for expressions,
+``_s_<rule>`` for statements).  A rule without a handler, or a construct outside the subset,
+is reported as ``unsupported: X`` at its exact position.  The visitor also resolves every name
+to its scope (local at some depth, module global, built-in), so nothing downstream has to
+re-implement Python's scoping rules, and folds constant arithmetic with the shared op table.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Callable, Iterable, Optional
+
+from lark import Token, Tree
+
+from shapedsl import builtins as B
+from shapedsl import ir
+from shapedsl.diagnostics import CompileError, Diagnostic, Span, error, warning
+from shapedsl.ir import Scope, T
+from shapedsl.limits import DEFAULT_LIMITS, Limits
+from shapedsl.ops import BINARY_SYMBOLS, COMPARE_SYMBOLS, OPS, Op, apply
+from shapedsl.parse import normalize_name, parse_text
+from shapedsl.strings import Field, LiteralError, decode_plain, split_fstring, split_prefix
+from shapedsl.values import ATTRIBUTES
+
+_UNSUPPORTED = {
+    "lambdef": "lambda", "lambdef_nocond": "lambda", "walrus": "assignment expression (:=)",
+    "yield_expr": "yield", "yield_from": "yield from", "yield_stmt": "yield", "await_op": "await",
+    "star_expr": "starred expression", "set": "set literal", "setcomp": "set comprehension",
+    "starargs": "*args in a call", "kwargs": "**kwargs in a call", "dict_unpack": "** in a dict",
+    "try_stmt": "try statement", "with_stmt": "with statement", "async_stmt": "async",
+    "global_stmt": "global statement", "nonlocal_stmt": "nonlocal statement",
+    "del_stmt": "del statement", "decorated": "decorator", "classdef": "class definition",
+    "expr": "bitwise operator '|'", "xor_expr": "bitwise operator '^'",
+    "and_expr": "bitwise operator '&'", "shift_expr": "shift operator",
+    "ellipsis": "'...' as a value",
+}
+TYPING_NAMES = frozenset({"List", "Tuple", "Dict", "Optional", "Any", "Union", "Sequence",
+                          "Iterable", "Literal", "Callable", "Mapping"})
+PREAMBLE_NAMES = frozenset({"Part", "CoordFrame", "make_part", "group_parts"})
+VALUE_ATTRS = frozenset().union(*ATTRIBUTES.values())
+_ANNOTATION_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL, "str": T.STR,
+                     "CoordFrame": T.FRAME, "Part": T.PART, "list": T.LIST, "List": T.LIST,
+                     "tuple": T.TUPLE, "Tuple": T.TUPLE, "dict": T.DICT, "Dict": T.DICT}
+
+
+class _Fatal(Exception):
+    """Stops lowering of the current statement; its diagnostic is already recorded."""
+
+
+@dataclass
+class _Scope:
+    names: set[str]
+    is_function: bool
+    defs: dict[str, str] = field(default_factory=dict)   # nested def name -> qualified name
+    qualname: str = ""
+
+
+def span_of(node, filename: str, offset: tuple[int, int] | None = None) -> Span:
+    if isinstance(node, Token):
+        line, col = node.line or 1, node.column or 1
+        end_line, end_col = node.end_line or line, node.end_column or col + len(node)
+    else:
+        meta = node.meta
+        if getattr(meta, "empty", True):
+            return Span.unknown(filename)
+        line, col, end_line, end_col = meta.line, meta.column, meta.end_line, meta.end_column
+    if offset is not None:  # an f-string field, parsed on its own
+        base_line, base_col = offset
+        if line == 1:
+            col, end_col = col + base_col - 1, (end_col + base_col - 1 if end_line == 1 else end_col)
+        line, end_line = line + base_line - 1, end_line + base_line - 1
+    return Span(filename, line, col, end_line, end_col)
+
+
+class Lowerer:
+    """Lowers one file.  ``externals`` maps names imported from a library to their kind."""
+
+    def __init__(self, filename: str, source: str, limits: Limits = DEFAULT_LIMITS,
+                 resolve_import: Callable[[str, Span], Optional[set[str]]] | None = None):
+        self.filename = filename
+        self.source = source
+        self.limits = limits
+        self.resolve_import = resolve_import
+        self.diags: list[Diagnostic] = []
+        self.globals: set[str] = set()
+        self.signatures: dict[str, tuple[list[str], int]] = {}   # name -> (params, n_required)
+        self.calls: dict[str, set[tuple[str, Span]]] = {}        # call graph for recursion checks
+        self.scopes: list[_Scope] = []
+        self.offset: tuple[int, int] | None = None
+        self.loop_depth = 0
+        self.prelude = False          # lowering stdlib/prelude.py itself
+        self.current_fn: str = ""
+        self.imports: list[tuple[str, str, Optional[str]]] = []   # (bound name, module, attribute)
+        self.facades: dict[str, str] = {}                        # bound name -> "math" | "random"
+
+    # ------------------------------------------------------------ helpers
+    def span(self, node) -> Span:
+        return span_of(node, self.filename, self.offset)
+
+    def err(self, code: str, node, message: str, hint: str | None = None) -> _Fatal:
+        self.diags.append(error(code, self.span(node) if not isinstance(node, Span) else node, message, hint))
+        return _Fatal()
+
+    def warn(self, code: str, node, message: str, hint: str | None = None) -> None:
+        self.diags.append(warning(code, self.span(node) if not isinstance(node, Span) else node, message, hint))
+
+    def unsupported(self, node, what: str | None = None, hint: str | None = None) -> _Fatal:
+        what = what or _UNSUPPORTED.get(node.data if isinstance(node, Tree) else "", None) or \
+            (node.data if isinstance(node, Tree) else str(node)).replace("_", " ")
+        return self.err("SD200", node, f"unsupported: {what}", hint)
+
+    def name_of(self, tok: Token) -> str:
+        name = normalize_name(str(tok))
+        if name.startswith("__") and name.endswith("__") or name.startswith("__"):
+            raise self.err("SD202", tok, f"dunder name '{name}' is not allowed",
+                           "names with two leading underscores reach interpreter internals")
+        return name
+
+    # ------------------------------------------------------------ module
+    def module(self, tree: Tree) -> ir.Module:
+        stmts = list(_flatten(tree.children))
+        lib_imports = []
+        self._prepass(stmts)
+        functions: dict[str, ir.FunctionDef] = {}
+        constants: list[ir.Assign] = []
+        for idx, st in enumerate(stmts):
+            try:
+                kind = st.data
+                if kind == "expr_stmt" and idx == 0 and _is_string(st):
+                    continue  # module doc-string
+                if kind in ("import_name", "import_from"):
+                    self._import(st, lib_imports, in_function=False)
+                elif kind == "funcdef":
+                    name = self.name_of(st.children[0])
+                    if name in ("make_part", "group_parts") and not self.prelude:
+                        self.warn("SD207", st.children[0], f"re-declared default op '{name}' ignored; the built-in one is used")
+                        continue
+                    if name in functions:
+                        self.warn("SD305", st.children[0], f"function '{name}' is defined again; the later definition wins")
+                    functions[name] = self.funcdef(st, qual=name)
+                elif kind == "classdef":
+                    cname = str(st.children[0])
+                    if cname in PREAMBLE_NAMES:
+                        self.warn("SD207", st.children[0], f"copied preamble 'class {cname}' ignored; the built-in one is used")
+                    else:
+                        raise self.unsupported(st, "class definition", "write helper functions instead of classes")
+                elif kind in ("assign", "annassign") and not self._calls_user(st):
+                    constants.extend(self._module_assign(st))
+                elif kind in ("assign", "annassign", "expr_stmt", "if_stmt", "for_stmt", "while_stmt", "augassign"):
+                    if kind == "expr_stmt" and _is_string(st):
+                        continue
+                    self.warn("SD208", st, "module-level statement is not run (example call or script code)")
+                elif kind == "pass_stmt":
+                    continue
+                else:
+                    raise self.unsupported(st, _UNSUPPORTED.get(kind) or f"{kind.replace('_', ' ')} at module level")
+            except _Fatal:
+                continue
+        self._check_recursion()
+        return ir.Module(self.filename, self.source, functions, tuple(constants),
+                         tuple(self.imports), tuple(lib_imports))
+
+    def _prepass(self, stmts) -> None:
+        for st in stmts:
+            if st.data == "funcdef":
+                name = normalize_name(str(st.children[0]))
+                self.globals.add(name)
+                params = st.children[1]
+                names, required = [], 0
+                for p in (params.children if params is not None else []):
+                    if isinstance(p, Tree) and p.data == "paramvalue":
+                        names.append(normalize_name(str(p.children[0])))
+                        required += p.children[2] is None
+                    else:
+                        names = None
+                        break
+                if names is not None:
+                    self.signatures[name] = (names, required)
+            elif st.data in ("assign", "annassign"):
+                for target in (st.children[:-1] if st.data == "assign" else st.children[:1]):
+                    for tok in _target_names(target):
+                        self.globals.add(normalize_name(str(tok)))
+            elif st.data == "import_name":
+                for dn in st.children:
+                    module = str(dn.children[0].children[0])
+                    if module in ("math", "random") and len(dn.children[0].children) == 1:
+                        bound = str(dn.children[1] or module)
+                        self.globals.add(bound)
+                        self.facades[bound] = module
+
+    def _calls_user(self, st) -> bool:
+        value = st.children[-1] if st.data == "assign" else st.children[2]
+        if value is None:
+            return False
+        for node in value.iter_subtrees():
+            if node.data == "funccall" and isinstance(node.children[0], Tree) and node.children[0].data == "var":
+                name = str(node.children[0].children[0])
+                if name in self.signatures or name in ("make_part", "group_parts"):
+                    return True
+        return False
+
+    def _import(self, st, lib_imports: list, in_function: bool) -> None:
+        where = " inside a function" if in_function else ""
+        if st.data == "import_name":
+            for dn in st.children:
+                dotted = ".".join(str(t) for t in dn.children[0].children)
+                if dotted == "typing":
+                    continue
+                if dotted not in ("math", "random"):
+                    raise self.err("SD201", dn, f"'import {dotted}' is not allowed{where}",
+                                   "only typing, math and random can be imported")
+                bound = str(dn.children[1]) if dn.children[1] is not None else dotted
+                self.imports.append((bound, dotted, None))
+                self.facades[bound] = dotted
+                self.globals.add(bound)
+            return
+        module = ".".join(str(t) for t in st.children[0].children)
+        names = _import_from_names(st)
+        if module == "typing":
+            return
+        if module in ("math", "random"):
+            facade = B.MODULES[module]
+            for tok in names:
+                if str(tok) == "*":
+                    raise self.err("SD201", st, f"'from {module} import *' is not allowed", "import the names you use")
+            for ian in st.children[1].children:
+                base = str(ian.children[0])
+                if module == "random" and base in B.FORBIDDEN_RANDOM:
+                    raise self.err("SD203", ian, f"'random.{base}' is not allowed ({B.FORBIDDEN_RANDOM[base]})")
+                if base not in facade.attrs:
+                    raise self.err("SD204", ian, f"'{module}.{base}' is not available")
+                bound = str(ian.children[1]) if ian.children[1] is not None else base
+                self.imports.append((bound, module, base))
+                self.globals.add(bound)
+            return
+        if in_function:
+            raise self.err("SD201", st, f"'from {module} import ...' is not allowed{where}")
+        if module in ("library", "interface") and self.resolve_import is not None:
+            exported = self.resolve_import(module, self.span(st))
+            if exported is None:
+                raise _Fatal()
+            star = any(str(t) == "*" for t in names)
+            chosen = tuple(sorted(n for n in exported if not n.startswith("_"))) if star else tuple(str(t) for t in names)
+            for n in chosen:
+                if n not in exported:
+                    raise self.err("SD602", st, f"'{n}' is not defined in {module}.py")
+            self.globals.update(chosen)
+            lib_imports.append((module, chosen, self.span(st)))
+            return
+        raise self.err("SD201", st, f"'from {module} import ...' is not allowed",
+                       "only typing, math and random can be imported" +
+                       (" (and `library` in program files)" if self.resolve_import is None else ""))
+
+    def _module_assign(self, st) -> list[ir.Assign]:
+        stmt = self._s_assign(st) if st.data == "assign" else self._s_annassign(st)
+        return [stmt] if isinstance(stmt, ir.Assign) else []
+
+    # ------------------------------------------------------------ functions
+    def funcdef(self, st: Tree, qual: str) -> ir.FunctionDef:
+        name_tok, params_tree, ret, body = st.children
+        name = self.name_of(name_tok)
+        params: list[ir.Param] = []
+        seen: set[str] = set()
+        items = params_tree.children if params_tree is not None else []
+        if len(items) > self.limits.max_params:
+            raise self.err("SD209", params_tree, f"more than {self.limits.max_params} parameters")
+        for p in items:
+            if not isinstance(p, Tree) or p.data != "paramvalue":
+                raise self.unsupported(p, {"starparam": "*args parameter", "kwparam": "**kwargs parameter",
+                                           "bare_star": "keyword-only marker '*'", "slash": "positional-only marker '/'"}
+                                       .get(getattr(p, "data", ""), "parameter"))
+            ptok, ann, default = p.children
+            pname = self.name_of(ptok)
+            if pname in seen:
+                raise self.err("SD306", ptok, f"duplicate parameter '{pname}'")
+            if default is None and params and params[-1].default is not None:
+                raise self.err("SD101", ptok, "parameter without a default follows a parameter with a default")
+            seen.add(pname)
+            ann_text = self._text(ann) if ann is not None else None
+            default_ir = self.expr(default) if default is not None else None
+            params.append(ir.Param(pname, ann_text, _annotation_type(ann_text), default_ir, self.span(ptok)))
+        stmts = list(_flatten(body.children)) if body.data == "suite" else [body]
+        doc, doc_line = None, 0
+        if stmts and _is_string(stmts[0]):
+            tok = _string_tree(stmts[0]).children[0].children[0]
+            try:
+                doc = decode_plain(str(tok)) if "f" not in split_prefix(str(tok))[0] else None
+            except (ValueError, SyntaxError):
+                doc = None
+            doc_line = tok.line
+        local_names = {p.name for p in params} | _assigned_names(stmts)
+        scope = _Scope(local_names, True, qualname=qual)
+        for st_ in stmts:
+            if st_.data == "funcdef":
+                scope.defs[normalize_name(str(st_.children[0]))] = f"{qual}.{normalize_name(str(st_.children[0]))}"
+        outer_fn, outer_loop = self.current_fn, self.loop_depth
+        self.current_fn, self.loop_depth = qual, 0
+        self.scopes.append(scope)
+        try:
+            body_ir = self.block(stmts)
+        finally:
+            self.scopes.pop()
+            self.current_fn, self.loop_depth = outer_fn, outer_loop
+        return ir.FunctionDef(name, tuple(params), self._text(ret) if ret is not None else None,
+                              body_ir, doc, frozenset(local_names), self.span(st), self.span(name_tok), doc_line)
+
+    def _text(self, node) -> str:
+        sp = span_of(node, self.filename)
+        lines = self.source.split("\n")
+        if sp.line == sp.end_line:
+            return lines[sp.line - 1][sp.col - 1: sp.end_col - 1]
+        return " ".join(l.strip() for l in lines[sp.line - 1: sp.end_line])
+
+    def _check_recursion(self) -> None:
+        graph = {k: {c for c, _ in v} for k, v in self.calls.items()}
+        reported: set[str] = set()
+        for start in graph:
+            stack, seen = [start], set()
+            while stack:
+                node = stack.pop()
+                for nxt in graph.get(node, ()):
+                    if nxt == start and start not in reported:
+                        reported.add(start)
+                        site = next(s for c, s in sorted(self.calls[node], key=lambda x: (x[1].line, x[1].col)) if c == start)
+                        self.diags.append(error("SD206", site, f"recursion: '{start.split('.')[-1]}' calls itself"
+                                                + (f" through '{node.split('.')[-1]}'" if node != start else ""),
+                                                "rewrite the recursion as a loop"))
+                    elif nxt not in seen:
+                        seen.add(nxt)
+                        stack.append(nxt)
+
+    # ------------------------------------------------------------ statements
+    def block(self, stmts: Iterable[Tree]) -> tuple:
+        out = []
+        for st in stmts:
+            try:
+                lowered = self.stmt(st)
+            except _Fatal:
+                continue
+            if lowered is not None:
+                out.append(lowered)
+        return tuple(out)
+
+    def suite(self, node) -> tuple:
+        return self.block(_flatten(node.children) if node.data == "suite" else [node])
+
+    def stmt(self, st: Tree):
+        handler = getattr(self, f"_s_{st.data}", None)
+        if handler is None:
+            raise self.unsupported(st)
+        return handler(st)
+
+    def _s_expr_stmt(self, st):
+        value = st.children[0]
+        if _is_string(st):
+            return None  # a doc-string-like string statement does nothing
+        if isinstance(value, Tree) and value.data == "testlist_star_expr" and len(_no_commas(value.children)) == 1 \
+                and isinstance(value.children[0], Tree) and value.children[0].data == "ellipsis":
+            return ir.Pass(self.span(st))
+        return ir.ExprStmt(self.testlist(value), self.span(st))
+
+    def _s_assign(self, st):
+        *targets, value = st.children
+        return ir.Assign(tuple(self.target(t) for t in targets), self.testlist(value), self.span(st))
+
+    def _s_annassign(self, st):
+        target, ann, value = st.children
+        tgt = self.target(target)
+        if not isinstance(tgt, ir.Name):
+            raise self.unsupported(target, "annotated assignment to a non-name")
+        if value is None:
+            return None
+        return ir.Assign((tgt,), self.expr(value), self.span(st))
+
+    def _s_augassign(self, st):
+        target, op_tok, value = st.children
+        sym = str(op_tok.children[0])[:-1]
+        if sym not in BINARY_SYMBOLS:
+            raise self.unsupported(op_tok, f"operator '{sym}='")
+        tgt = self.target(target)
+        if isinstance(tgt, ir.TupleTarget):
+            raise self.err("SD101", target, "illegal expression for augmented assignment")
+        return ir.AugAssign(tgt, BINARY_SYMBOLS[sym], self.testlist(value), self.span(st))
+
+    def _s_pass_stmt(self, st):
+        return ir.Pass(self.span(st))
+
+    def _s_break_stmt(self, st):
+        if not self.loop_depth:
+            raise self.err("SD101", st, "'break' outside loop")
+        return ir.Break(self.span(st))
+
+    def _s_continue_stmt(self, st):
+        if not self.loop_depth:
+            raise self.err("SD101", st, "'continue' not properly in loop")
+        return ir.Continue(self.span(st))
+
+    def _s_return_stmt(self, st):
+        value = st.children[0]
+        return ir.Return(self.testlist(value) if value is not None else None, self.span(st))
+
+    def _s_assert_stmt(self, st):
+        test, msg = st.children
+        return ir.Assert(self.expr(test), self.expr(msg) if msg is not None else None, self.span(st))
+
+    def _s_raise_stmt(self, st):
+        exc, cause = st.children
+        if exc is None:
+            raise self.unsupported(st, "bare 'raise'")
+        if cause is not None:
+            raise self.unsupported(cause, "'raise ... from ...'")
+        if isinstance(exc, Tree) and exc.data == "var":
+            cls, args = str(exc.children[0]), ()
+        elif isinstance(exc, Tree) and exc.data == "funccall" and isinstance(exc.children[0], Tree) \
+                and exc.children[0].data == "var":
+            cls = str(exc.children[0].children[0])
+            arg_list = exc.children[1].children if exc.children[1] is not None else []
+            if any(isinstance(a, Tree) and a.data in ("kwarg", "starargs", "kwargs", "genexp") for a in arg_list):
+                raise self.unsupported(exc, "keyword or starred arguments to an exception")
+            args = tuple(self.expr(a) for a in arg_list)
+        else:
+            raise self.unsupported(exc, "raise of something other than a built-in exception class")
+        if cls not in B.EXCEPTIONS:
+            raise self.err("SD200", exc, f"unsupported: raise {cls}",
+                           "raise a built-in exception class such as ValueError")
+        return ir.Raise(cls, args, self.span(st))
+
+    def _s_if_stmt(self, st):
+        test, body, *elifs, orelse = st.children
+        tail = self.suite(orelse) if orelse is not None else ()
+        for clause in reversed(elifs):
+            etest, ebody = clause.children
+            tail = (ir.If(self.expr(etest), self.suite(ebody), tail, self.span(clause)),)
+        return ir.If(self.expr(test), self.suite(body), tail, self.span(st))
+
+    def _s_for_stmt(self, st):
+        target, iterable, body, orelse = st.children
+        tgt, it = self.target(target), self.testlist(iterable)
+        self.loop_depth += 1
+        try:
+            body_ir = self.suite(body)
+        finally:
+            self.loop_depth -= 1
+        return ir.For(tgt, it, body_ir, self.suite(orelse) if orelse is not None else (), self.span(st))
+
+    def _s_while_stmt(self, st):
+        test, body, orelse = st.children
+        test_ir = self.expr(test)
+        self.loop_depth += 1
+        try:
+            body_ir = self.suite(body)
+        finally:
+            self.loop_depth -= 1
+        return ir.While(test_ir, body_ir, self.suite(orelse) if orelse is not None else (), self.span(st))
+
+    def _s_funcdef(self, st):
+        if not self.scopes:
+            raise self.unsupported(st, "function definition here")
+        name = self.name_of(st.children[0])
+        return self.funcdef(st, qual=f"{self.scopes[-1].qualname}.{name}")
+
+    def _s_import_name(self, st):
+        # `import math` inside a function binds the same read-only facade as at module level
+        self._import(st, [], in_function=True)
+        return ir.Pass(self.span(st))
+
+    _s_import_from = _s_import_name
+
+    def _s_simple_stmt(self, st):  # `a; b` on one line
+        return ir.If(ir.Const(True, self.span(st)), self.block(st.children), (), self.span(st))
+
+    # ------------------------------------------------------------ targets
+    def target(self, node):
+        if isinstance(node, Tree) and node.data in ("testlist_star_expr", "exprlist", "testlist"):
+            items = _no_commas(node.children)
+            if len(items) == 1 and len(items) == len(node.children):
+                return self.target(items[0])
+            return ir.TupleTarget(tuple(self.target(i) for i in items), self.span(node))
+        if isinstance(node, Tree) and node.data in ("tuple", "list"):
+            return ir.TupleTarget(tuple(self.target(i) for i in _no_commas(node.children)), self.span(node))
+        if isinstance(node, Tree) and node.data == "var":
+            name = self.name_of(node.children[0])
+            if name in ("True", "False", "None"):
+                raise self.err("SD101", node, f"cannot assign to {name}")
+            return ir.Name(name, self.span(node), Scope.LOCAL if self.scopes else Scope.GLOBAL, 0)
+        if isinstance(node, Tree) and node.data == "getitem":
+            sub = self.expr(node)
+            return sub
+        if isinstance(node, Tree) and node.data == "getattr":
+            raise self.err("SD205", node, f"assignment to attribute '{node.children[1]}' is not allowed",
+                           "frames and parts are read-only: build a new one instead")
+        if isinstance(node, Tree) and node.data == "star_expr":
+            raise self.unsupported(node, "starred assignment target")
+        raise self.err("SD101", node, "cannot assign to this expression")
+
+    # ------------------------------------------------------------ expressions
+    def testlist(self, node):
+        if isinstance(node, Tree) and node.data in ("testlist", "testlist_star_expr", "exprlist"):
+            items = _no_commas(node.children)
+            if len(items) == 1 and len(items) == len(node.children):
+                return self.expr(items[0])
+            return ir.TupleExpr(tuple(self.expr(i) for i in items), self.span(node))
+        return self.expr(node)
+
+    def expr(self, node):
+        if isinstance(node, Token):
+            raise self.unsupported(node, f"token {node!s}")
+        handler = getattr(self, f"_e_{node.data}", None)
+        if handler is None:
+            raise self.unsupported(node)
+        return handler(node)
+
+    def _e_var(self, node):
+        tok = node.children[0]
+        name = self.name_of(tok)
+        sp = self.span(node)
+        for depth, scope in enumerate(reversed(self.scopes)):
+            if name in scope.names:
+                if name in scope.defs and self.current_fn:
+                    self.calls.setdefault(self.current_fn, set()).add((scope.defs[name], sp))
+                return ir.Name(name, sp, Scope.LOCAL, depth)
+        if name in self.globals:
+            if name in self.signatures and self.current_fn:
+                self.calls.setdefault(self.current_fn, set()).add((name, sp))
+            return ir.Name(name, sp, Scope.GLOBAL)
+        if name in ("make_part", "group_parts"):
+            return ir.Name(name, sp, Scope.GLOBAL)
+        if name in B.FUNCTIONS or name in B.EXCEPTIONS:
+            return ir.Name(name, sp, Scope.BUILTIN)
+        if name in ("math", "random"):
+            raise self.err("SD301", node, f"name '{name}' is not defined", f"add 'import {name}' at the top of the file")
+        if name in B.FORBIDDEN:
+            raise self.err("SD203", node, f"'{name}' is not allowed ({B.FORBIDDEN[name]})")
+        raise self.err("SD301", node, f"name '{name}' is not defined")
+
+    def _e_const_none(self, node):
+        return ir.Const(None, self.span(node))
+
+    def _e_const_true(self, node):
+        return ir.Const(True, self.span(node))
+
+    def _e_const_false(self, node):
+        return ir.Const(False, self.span(node))
+
+    def _e_number(self, node):
+        tok = node.children[0]
+        text = str(tok).replace("_", "")
+        if tok.type == "IMAG_NUMBER":
+            raise self.unsupported(node, "complex number")
+        if tok.type == "FLOAT_NUMBER":
+            value = float(text)
+        else:
+            value = int(text, 0)
+            if not -(1 << 63) <= value < (1 << 63):
+                raise self.err("SD209", node, "integer literal does not fit in 64 bits")
+        return ir.Const(value, self.span(node))
+
+    def _e_strings(self, node):
+        parts: list = []
+        for s in node.children:
+            tok = s.children[0]
+            prefix = split_prefix(str(tok))[0]
+            if "b" in prefix:
+                raise self.unsupported(s, "bytes literal")
+            try:
+                if "f" in prefix:
+                    for item in split_fstring(str(tok), tok.line, tok.column):
+                        parts.append(item if isinstance(item, str) else self._fstring_field(item))
+                else:
+                    parts.append(decode_plain(str(tok)))
+            except LiteralError as exc:
+                msg = str(exc)
+                code = "SD200" if msg.startswith("unsupported") else "SD101"
+                raise self.err(code, Span(self.filename, exc.line, exc.col, exc.line, exc.col + 1), msg)
+            except (ValueError, SyntaxError) as exc:
+                raise self.err("SD101", s, f"invalid string literal: {exc}")
+        if all(isinstance(p, str) for p in parts):
+            return ir.Const("".join(parts), self.span(node))
+        merged: list = []
+        for p in parts:
+            if isinstance(p, str) and merged and isinstance(merged[-1], str):
+                merged[-1] += p
+            elif p != "":
+                merged.append(p)
+        return ir.FString(tuple(merged), self.span(node))
+
+    def _fstring_field(self, f: Field) -> ir.FormattedValue:
+        sub = parse_text(f.text.strip() + "\n", self.filename, start="eval_input") if "\n" not in f.text else None
+        if sub is None:
+            raise self.err("SD200", Span(self.filename, f.line, f.col), "unsupported: multi-line f-string field")
+        lead = len(f.text) - len(f.text.lstrip())
+        saved, self.offset = self.offset, (f.line, f.col + lead)
+        try:
+            value = self.testlist(sub.children[0])
+        finally:
+            self.offset = saved
+        return ir.FormattedValue(value, f.conversion, f.spec, Span(self.filename, f.line, f.col))
+
+    def _e_tuple(self, node):
+        return ir.TupleExpr(tuple(self.expr(c) for c in _no_commas(node.children)), self.span(node))
+
+    def _e_list(self, node):
+        return ir.ListExpr(tuple(self.expr(c) for c in node.children), self.span(node))
+
+    def _e_dict(self, node):
+        keys, values = [], []
+        for kv in node.children:
+            if kv.data != "key_value":
+                raise self.unsupported(kv)
+            keys.append(self.expr(kv.children[0]))
+            values.append(self.expr(kv.children[1]))
+        return ir.DictExpr(tuple(keys), tuple(values), self.span(node))
+
+    def _e_listcomp(self, node):
+        return self._comprehension(node.children[0], ir.CompKind.LIST, node)
+
+    def _e_genexp(self, node):
+        return self._comprehension(node.children[0], ir.CompKind.GEN, node)
+
+    def _e_dictcomp(self, node):
+        return self._comprehension(node.children[0], ir.CompKind.DICT, node)
+
+    def _comprehension(self, comp: Tree, kind: ir.CompKind, node):
+        result, *clauses = comp.children
+        groups: list[tuple[Tree, list[Tree]]] = []
+        for cl in clauses:
+            if cl.data == "comp_for":
+                groups.append((cl, []))
+            else:
+                groups[-1][1].append(cl)
+        names: set[str] = set()
+        for cl, _ in groups:
+            names |= {normalize_name(str(t)) for t in _target_names(cl.children[0])}
+        first_iter = self.testlist(groups[0][0].children[1])       # evaluated in the enclosing scope
+        self.scopes.append(_Scope(names, False, qualname=self.scopes[-1].qualname if self.scopes else ""))
+        try:
+            gens = []
+            for i, (cl, ifs) in enumerate(groups):
+                it = first_iter if i == 0 else self.testlist(cl.children[1])
+                gens.append(ir.CompFor(self.target(cl.children[0]), it,
+                                       tuple(self.expr(f.children[0]) for f in ifs), self.span(cl)))
+            if kind is ir.CompKind.DICT:
+                elt, value = self.expr(result.children[0]), self.expr(result.children[1])
+            else:
+                elt, value = self.expr(result), None
+        finally:
+            self.scopes.pop()
+        return ir.Comprehension(kind, elt, value, tuple(gens), self.span(node))
+
+    def _e_funccall(self, node):
+        func_node, arglist = node.children
+        func = self.expr(func_node) if not (isinstance(func_node, Tree) and func_node.data == "getattr") \
+            else self._attribute(func_node, as_call=True)
+        args, keywords = [], []
+        for a in (arglist.children if arglist is not None else []):
+            if isinstance(a, Tree) and a.data == "kwarg":
+                kname = self.name_of(a.children[0])
+                if any(k.name == kname for k in keywords):
+                    raise self.err("SD101", a, f"keyword argument repeated: {kname}")
+                keywords.append(ir.Keyword(kname, self.expr(a.children[1]), self.span(a)))
+            elif isinstance(a, Tree) and a.data == "genexp":
+                if len(arglist.children) != 1:
+                    raise self.err("SD101", a, "generator expression must be parenthesized")
+                args.append(self._comprehension(a.children[0], ir.CompKind.GEN, a))
+            else:
+                if keywords:
+                    raise self.err("SD101", a, "positional argument follows keyword argument")
+                args.append(self.expr(a))
+        if isinstance(func, ir.Name) and func.id in B.EXCEPTIONS and func.scope is Scope.BUILTIN:
+            raise self.unsupported(node, f"calling {func.id} outside 'raise'")
+        if isinstance(func, ir.Name) and func.scope is Scope.GLOBAL and func.id in self.signatures:
+            self._check_arity(func.id, len(args), keywords, node)
+        return self._fold_call(ir.Call(func, tuple(args), tuple(keywords), self.span(node)))
+
+    def _check_arity(self, name: str, n_pos: int, keywords, node) -> None:
+        params, required = self.signatures[name]
+        if n_pos > len(params):
+            raise self.err("SD302", node, f"{name}() takes {len(params)} positional arguments but {n_pos} were given")
+        for k in keywords:
+            if k.name not in params:
+                raise self.err("SD303", k.span, f"{name}() got an unexpected keyword argument '{k.name}'",
+                               f"its parameters are: {', '.join(params)}")
+        given = set(params[:n_pos]) | {k.name for k in keywords}
+        missing = [p for p in params[:required] if p not in given]
+        if missing:
+            raise self.err("SD302", node, f"{name}() missing required argument{'s' if len(missing) > 1 else ''}: "
+                           + ", ".join(f"'{m}'" for m in missing))
+
+    def _fold_call(self, call: ir.Call):
+        return call
+
+    def _e_getattr(self, node):
+        return self._attribute(node, as_call=False)
+
+    def _attribute(self, node, as_call: bool):
+        value_node, attr_tok = node.children
+        attr = str(attr_tok)
+        if attr.startswith("__") or attr in ("gi_frame", "gi_code", "f_globals", "f_locals", "f_back", "tb_frame",
+                                             "cr_frame", "ag_frame", "mro", "func_globals", "format", "format_map"):
+            code = "SD202" if attr.startswith("__") else "SD204"
+            raise self.err(code, attr_tok, f"attribute '{attr}' is not allowed")
+        value = self.expr(value_node)
+        if isinstance(value, ir.Name) and value.scope is Scope.GLOBAL and value.id in self.facades:
+            module = self.facades[value.id]
+            facade = B.MODULES[module]
+            if module == "random" and attr in B.FORBIDDEN_RANDOM:
+                raise self.err("SD203", attr_tok, f"'random.{attr}' is not allowed ({B.FORBIDDEN_RANDOM[attr]})")
+            if attr not in facade.attrs:
+                raise self.err("SD204", attr_tok, f"'{module}.{attr}' is not available")
+            return ir.Attribute(value, attr, self.span(node))
+        if attr in VALUE_ATTRS or (as_call and attr in B.METHOD_NAMES):
+            return ir.Attribute(value, attr, self.span(node))
+        if attr in B.METHOD_NAMES:
+            raise self.unsupported(node, f"method '{attr}' used as a value", f"call it: .{attr}(...)")
+        raise self.err("SD204", attr_tok, f"attribute '{attr}' is not allowed",
+                       "frames and parts have width, height, depth, x_pos, y_pos, z_pos, dimensions, position"
+                       + (", name" if attr == "label" else ""))
+
+    def _e_getitem(self, node):
+        value_node, sub = node.children
+        items = _no_commas(sub.children)
+        if len(items) == 1 and len(items) == len(sub.children):
+            index = self._subscript(items[0])
+        else:
+            index = ir.TupleExpr(tuple(self._subscript(i) for i in items), self.span(sub))
+        return ir.Subscript(self.expr(value_node), index, self.span(node))
+
+    def _subscript(self, node):
+        if isinstance(node, Tree) and node.data == "slice":
+            lower, upper, sliceop = node.children
+            step = sliceop.children[0] if sliceop is not None else None
+            return ir.Slice(*(self.expr(x) if x is not None else None for x in (lower, upper, step)), self.span(node))
+        return self.expr(node)
+
+    def _binop_chain(self, node):
+        items = node.children
+        left = self.expr(items[0])
+        for i in range(1, len(items), 2):
+            sym = str(items[i])
+            if sym not in BINARY_SYMBOLS:
+                raise self.unsupported(items[i], f"operator '{sym}'")
+            right = self.expr(items[i + 1])
+            sp = self.span(node)
+            sp = Span(sp.file, sp.line, sp.col, right.span.end_line or sp.end_line, right.span.end_col or sp.end_col)
+            left = _fold(ir.BinOp(BINARY_SYMBOLS[sym], left, right, sp))
+        return left
+
+    _e_arith_expr = _binop_chain
+    _e_term = _binop_chain
+
+    def _e_power(self, node):
+        base, exp = node.children
+        return _fold(ir.BinOp(Op.POW, self.expr(base), self.expr(exp), self.span(node)))
+
+    def _e_factor(self, node):
+        op_tok, operand = node.children
+        sym = str(op_tok)
+        if sym == "~":
+            raise self.unsupported(op_tok, "bitwise operator '~'")
+        return _fold(ir.UnaryOp(Op.NEG if sym == "-" else Op.POS, self.expr(operand), self.span(node)))
+
+    def _e_not_op(self, node):
+        return ir.UnaryOp(Op.NOT, self.expr(node.children[0]), self.span(node))
+
+    def _e_comparison(self, node):
+        items = node.children
+        left = self.expr(items[0])
+        ops, comps = [], []
+        for i in range(1, len(items), 2):
+            sym = " ".join(str(t) for t in items[i].children)
+            ops.append(COMPARE_SYMBOLS[sym])
+            comps.append(self.expr(items[i + 1]))
+        return ir.Compare(left, tuple(ops), tuple(comps), self.span(node))
+
+    def _e_and_test(self, node):
+        return ir.BoolOp(True, tuple(self.expr(c) for c in node.children), self.span(node))
+
+    def _e_or_test(self, node):
+        return ir.BoolOp(False, tuple(self.expr(c) for c in node.children), self.span(node))
+
+    def _e_ternary(self, node):
+        body, test, orelse = node.children
+        return ir.IfExp(self.expr(test), self.expr(body), self.expr(orelse), self.span(node))
+
+
+# ---------------------------------------------------------------- tree utilities
+def _flatten(children):
+    for c in children:
+        if isinstance(c, Tree):
+            if c.data == "simple_stmt":
+                yield from _flatten(c.children)
+            else:
+                yield c
+
+
+def _no_commas(children):
+    return [c for c in children if not (isinstance(c, Token) and c.type == "COMMA")]
+
+
+def _string_tree(st):
+    if not isinstance(st, Tree) or st.data != "expr_stmt":
+        return None
+    v = st.children[0]
+    if isinstance(v, Tree) and v.data == "testlist_star_expr" and len(v.children) == 1:
+        v = v.children[0]
+    return v if isinstance(v, Tree) and v.data == "strings" else None
+
+
+def _is_string(st) -> bool:
+    return _string_tree(st) is not None
+
+
+def _target_names(node) -> list[Token]:
+    out = []
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, Tree):
+            if n.data == "var":
+                out.append(n.children[0])
+            elif n.data in ("testlist_star_expr", "exprlist", "testlist", "tuple", "list", "star_expr"):
+                stack.extend(n.children)
+    return out
+
+
+def _import_from_names(st) -> list[Token]:
+    what = st.children[1]
+    if isinstance(what, Tree) and what.data == "import_star":
+        return [Token("NAME", "*", line=what.meta.line, column=what.meta.column)]
+    return [ian.children[1] or ian.children[0] for ian in what.children]
+
+
+def _assigned_names(stmts) -> set[str]:
+    """Names bound anywhere in a function body (not inside nested defs or comprehensions)."""
+    names: set[str] = set()
+    stack = list(stmts)
+    while stack:
+        st = stack.pop()
+        if not isinstance(st, Tree):
+            continue
+        kind = st.data
+        if kind == "assign":
+            for t in st.children[:-1]:
+                names |= {normalize_name(str(x)) for x in _target_names(t)}
+        elif kind in ("annassign", "augassign"):
+            names |= {normalize_name(str(x)) for x in _target_names(st.children[0])}
+        elif kind == "for_stmt":
+            names |= {normalize_name(str(x)) for x in _target_names(st.children[0])}
+            stack.extend(c for c in st.children[2:] if c is not None)
+        elif kind == "funcdef":
+            names.add(normalize_name(str(st.children[0])))
+        elif kind in ("if_stmt", "while_stmt", "elif_clause", "suite", "simple_stmt"):
+            stack.extend(c for c in st.children if isinstance(c, Tree))
+    return names
+
+
+def _annotation_type(text: Optional[str]) -> T:
+    if not text:
+        return T.ANY
+    base = text.split("[")[0].strip().strip("'\"")
+    return _ANNOTATION_TYPES.get(base, T.ANY)
+
+
+_FOLDABLE = (int, float, bool)
+
+
+def _fold(node):
+    """Constant-fold numeric operators with the shared op table; leave anything that raises."""
+    try:
+        if isinstance(node, ir.BinOp) and isinstance(node.left, ir.Const) and isinstance(node.right, ir.Const):
+            a, b = node.left.value, node.right.value
+            if type(a) in _FOLDABLE and type(b) in _FOLDABLE:
+                return ir.Const(apply(node.op, (a, b), DEFAULT_LIMITS), node.span)
+        if isinstance(node, ir.UnaryOp) and isinstance(node.operand, ir.Const) and type(node.operand.value) in _FOLDABLE:
+            return ir.Const(apply(node.op, (node.operand.value,), DEFAULT_LIMITS), node.span)
+    except Exception:
+        pass
+    return node
+
+
+def lower_module(tree: Tree, filename: str, source: str, limits: Limits = DEFAULT_LIMITS,
+                 resolve_import=None) -> tuple[ir.Module, list[Diagnostic]]:
+    low = Lowerer(filename, source, limits, resolve_import)
+    try:
+        module = low.module(tree)
+    except RecursionError:
+        raise CompileError.from_diagnostics([error("SD005", Span.unknown(filename), "nesting too deep")])
+    return module, low.diags

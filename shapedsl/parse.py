@@ -1,0 +1,220 @@
+"""Stage 1: bytes → checked text → lark parse tree.
+
+The grammar lives in ``grammar/shapedsl.lark``.  Before lark sees the text, :func:`read_source`
+decodes it and enforces the loader limits that keep hostile input cheap (size, line length,
+forbidden control characters); after parsing, :func:`check_tree_shape` bounds nesting depth and
+flat operator chains with an explicit stack, so no later recursive pass can overflow.  Every
+problem becomes a :class:`~shapedsl.diagnostics.Diagnostic` whose message names tokens in plain
+words ("')'", "end of line"), never lark's internal terminal names.
+"""
+from __future__ import annotations
+
+import functools
+import keyword
+import unicodedata
+
+from lark import Lark, Token, Tree
+from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
+from lark.indenter import DedentError, PythonIndenter
+
+from shapedsl.diagnostics import CompileError, Diagnostic, Span, error
+from shapedsl.grammar import grammar_source
+from shapedsl.limits import DEFAULT_LIMITS, Limits
+
+# Characters that make source text lie about itself (Trojan Source) or break tokenising.
+_BIDI = set("\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069\u200e\u200f\u061c")
+_ZERO_WIDTH = set("\u200b\u200c\u200d\u2060\ufeff")
+
+
+def read_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS) -> str:
+    """Decode and sanity-check source.  Accepts a BOM, CRLF line ends and tabs."""
+    def fail(code: str, line: int, col: int, msg: str, hint: str | None = None):
+        raise CompileError.from_diagnostics([error(code, Span(filename, line, col, line, col + 1), msg, hint)])
+
+    if isinstance(data, str):
+        text = data
+        if len(text.encode("utf-8", "surrogatepass")) > limits.max_source_bytes:
+            fail("SD003", 1, 1, f"source is larger than {limits.max_source_bytes} bytes")
+    else:
+        if len(data) > limits.max_source_bytes:
+            fail("SD003", 1, 1, f"source is larger than {limits.max_source_bytes} bytes")
+        try:
+            text = data.decode("utf-8")
+        except UnicodeDecodeError as exc:
+            line = data.count(b"\n", 0, exc.start) + 1
+            col = exc.start - (data.rfind(b"\n", 0, exc.start) + 1) + 1
+            fail("SD001", line, col, f"invalid UTF-8 byte 0x{data[exc.start]:02x}", "save the file as UTF-8")
+    if text.startswith("\ufeff"):
+        text = text[1:]
+    text = text.replace("\r\n", "\n")
+    for lineno, line in enumerate(text.split("\n"), 1):
+        if len(line) > limits.max_line_length:
+            fail("SD004", lineno, limits.max_line_length + 1,
+                 f"line is longer than {limits.max_line_length} characters")
+        for col, ch in enumerate(line, 1):
+            if ch == "\r":
+                fail("SD002", lineno, col, "lone carriage return (CR) in source", "use LF or CRLF line ends")
+            if ch == "\x00":
+                fail("SD002", lineno, col, "NUL character in source")
+            if ch in _BIDI:
+                fail("SD002", lineno, col, f"bidirectional control character U+{ord(ch):04X} in source",
+                     "it can make code display differently from how it runs")
+            if ch in _ZERO_WIDTH:
+                fail("SD002", lineno, col, f"invisible character U+{ord(ch):04X} in source")
+            if unicodedata.category(ch) == "Cc" and ch not in "\t\f":
+                fail("SD002", lineno, col, f"control character U+{ord(ch):04X} in source")
+    if not text.endswith("\n"):
+        text += "\n"
+    return text
+
+
+@functools.lru_cache(maxsize=1)
+def _parser() -> Lark:
+    return Lark(grammar_source(), parser="lalr", postlex=PythonIndenter(),
+                start=["file_input", "eval_input"], propagate_positions=True,
+                maybe_placeholders=True, cache=True)
+
+
+_PLAIN = {
+    "NAME": "a name", "_NEWLINE": "end of line", "_INDENT": "an indented block",
+    "_DEDENT": "the end of the block", "$END": "end of input", "STRING": "a string",
+    "LONG_STRING": "a string", "DEC_NUMBER": "a number", "FLOAT_NUMBER": "a number",
+    "HEX_NUMBER": "a number", "OCT_NUMBER": "a number", "BIN_NUMBER": "a number",
+    "IMAG_NUMBER": "a number", "AWAIT": "'await'",
+}
+
+
+@functools.lru_cache(maxsize=1)
+def _terminal_words() -> dict[str, str]:
+    words = dict(_PLAIN)
+    for term in _parser().terminals:
+        if term.name not in words and term.pattern.type == "str":
+            words[term.name] = repr(term.pattern.value)
+    return words
+
+
+def plain_token(name: str) -> str:
+    return _terminal_words().get(name, name.lower())
+
+
+def _describe(tok: Token) -> str:
+    if tok.type == "_NEWLINE":
+        return "end of line"
+    if tok.type in ("_INDENT", "_DEDENT", "$END"):
+        return plain_token(tok.type)
+    text = str(tok)
+    return repr(text if len(text) <= 30 else text[:27] + "...")
+
+
+def _syntax_error(exc: UnexpectedInput, filename: str, text: str) -> Diagnostic:
+    line = getattr(exc, "line", 1) or 1
+    col = getattr(exc, "column", 1) or 1
+    if isinstance(exc, UnexpectedCharacters):
+        ch = text[exc.pos_in_stream] if 0 <= exc.pos_in_stream < len(text) else "?"
+        return error("SD101", Span(filename, line, col, line, col + 1),
+                     f"invalid character {ch!r} (U+{ord(ch):04X})")
+    if isinstance(exc, UnexpectedEOF):
+        last = text.rstrip("\n").split("\n")
+        return error("SD102", Span(filename, len(last), len(last[-1]) + 1), "unexpected end of input")
+    assert isinstance(exc, UnexpectedToken)
+    tok = exc.token
+    if tok.type == "$END":
+        last = text.rstrip("\n").split("\n")
+        return error("SD102", Span(filename, len(last), len(last[-1]) + 1),
+                     "unexpected end of input", _expected_hint(exc.expected))
+    if tok.type in ("_INDENT", "_DEDENT"):
+        line = tok.line or line
+        return error("SD103", Span(filename, line, 1, line, 2),
+                     "unexpected indentation" if tok.type == "_INDENT" else "unexpected end of block")
+    line, col = tok.line or line, tok.column or col
+    end = col + max(1, len(str(tok))) if tok.type != "_NEWLINE" else col + 1
+    return error("SD101", Span(filename, line, col, line, end),
+                 f"unexpected {_describe(tok)}", _expected_hint(exc.expected))
+
+
+def _expected_hint(expected) -> str | None:
+    words = sorted({plain_token(e) for e in expected if not e.startswith("__")})
+    if not words:
+        return None
+    if len(words) > 8:
+        words = words[:8] + ["..."]
+    return "expected " + ", ".join(words)
+
+
+def parse_text(text: str, filename: str, start: str = "file_input") -> Tree:
+    """Parse checked text; raise CompileError with a located SD1xx diagnostic on failure."""
+    try:
+        return _parser().parse(text, start=start)
+    except UnexpectedInput as exc:
+        diag = _syntax_error(exc, filename, text)
+    except DedentError as exc:
+        diag = error("SD103", _dedent_span(str(exc), filename, text), "unindent does not match any outer indentation level")
+    except (LarkError, RecursionError) as exc:  # pragma: no cover - defensive
+        diag = error("SD101", Span.unknown(filename), f"cannot parse: {type(exc).__name__}")
+    raise CompileError.from_diagnostics([diag])
+
+
+def _dedent_span(msg: str, filename: str, text: str) -> Span:
+    # lark's DedentError carries no position; find the first line whose indent matches no level.
+    levels = [0]
+    for lineno, line in enumerate(text.split("\n"), 1):
+        stripped = line.lstrip(" \t")
+        if not stripped or stripped.startswith("#"):
+            continue
+        width = len(line[: len(line) - len(stripped)].expandtabs(8))
+        if width > levels[-1]:
+            levels.append(width)
+        else:
+            while levels and width < levels[-1]:
+                levels.pop()
+            if not levels or width != levels[-1]:
+                return Span(filename, lineno, 1, lineno, width + 1)
+    return Span.unknown(filename)
+
+
+def check_tree_shape(tree: Tree, filename: str, limits: Limits = DEFAULT_LIMITS) -> None:
+    """Bound nesting depth and flat operator chains, iteratively (no recursion)."""
+    stack: list[tuple[Tree, int]] = [(tree, 0)]
+    while stack:
+        node, depth = stack.pop()
+        if depth > limits.max_nesting * 4:
+            raise CompileError.from_diagnostics([error(
+                "SD005", _span_of(node, filename),
+                f"nesting too deep (more than {limits.max_nesting} levels)",
+                "split the expression or block into helper variables or functions")])
+        if len(node.children) > limits.max_expr_terms and node.data not in ("file_input", "suite"):
+            raise CompileError.from_diagnostics([error(
+                "SD006", _span_of(node, filename),
+                f"expression too large ({len(node.children)} terms; the limit is {limits.max_expr_terms})")])
+        for child in node.children:
+            if isinstance(child, Tree):
+                stack.append((child, depth + 1))
+            elif isinstance(child, Token):
+                if len(child) > limits.max_literal_chars:
+                    raise CompileError.from_diagnostics([error(
+                        "SD209", Span(filename, child.line, child.column),
+                        f"literal longer than {limits.max_literal_chars} characters")])
+                if child.type == "NAME" and keyword.iskeyword(str(child)):
+                    raise CompileError.from_diagnostics([error(
+                        "SD101", Span(filename, child.line, child.column, child.line, child.column + len(child)),
+                        f"'{child}' is a keyword and cannot be used as a name")])
+
+
+def _span_of(node: Tree, filename: str) -> Span:
+    meta = node.meta
+    if getattr(meta, "empty", True):
+        return Span.unknown(filename)
+    return Span(filename, meta.line, meta.column, meta.end_line, meta.end_column)
+
+
+def parse_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS) -> tuple[str, Tree]:
+    """read_source + parse_text + check_tree_shape: returns (text, tree)."""
+    text = read_source(data, filename, limits)
+    tree = parse_text(text, filename)
+    check_tree_shape(tree, filename, limits)
+    return text, tree
+
+
+def normalize_name(name: str) -> str:
+    """Identifiers are NFKC-normalised, as CPython does (PEP 3131)."""
+    return unicodedata.normalize("NFKC", name)
