@@ -3,7 +3,7 @@
 A seed shape is a list of labelled axis-aligned boxes in the frame y up, +z front, x left-right,
 ``size`` = (width, height, depth).  Stored coordinates are *normalised*: the bounding box of all
 parts is centred at the origin and scaled so that the part-box corner farthest from the origin
-lies at radius 1; the shape's ``normalization`` gives the way back, ``original = stored / scale + center``.
+lies at radius 1; ``normalization`` gives the way back, ``original = stored / scale + center``.
 
 Two sources of real data are read:
 
@@ -112,16 +112,17 @@ def bounds(parts: Sequence[SeedPart]) -> tuple[Vec3, Vec3]:
 
 def corner_radius(parts: Sequence[SeedPart], center: Sequence[float] = (0.0, 0.0, 0.0)) -> float:
     """The distance from ``center`` to the farthest corner of any part box."""
-    return max(math.sqrt(sum((abs(c - o) + s / 2) ** 2 for c, s, o in zip(p.center, p.size, center)))
+    return max(math.hypot(*(abs(c - o) + s / 2 for c, s, o in zip(p.center, p.size, center)))
                for p in parts)
 
 
 def normalise(parts: Sequence[SeedPart], ndigits: int | None = NDIGITS
               ) -> tuple[tuple[SeedPart, ...], Vec3, float]:
-    """Centre the parts' bounding box at the origin and scale it so that the farthest corner of
-    any part box lies at radius 1 (a bounding-box corner need not be a part corner).  Returns ``(parts, center, scale)`` with ``original = stored / scale +
-    center``.  Stored values are rounded to ``ndigits`` decimals (None: not rounded); a size
-    that would round to 0 is kept unrounded.  Order and every other field are kept."""
+    """Centre the parts' bounding box at the origin and scale so that the farthest corner of any
+    part box lies at radius 1 (a bounding-box corner need not be a part corner).  Returns
+    ``(parts, center, scale)`` with ``original = stored / scale + center``.  Stored values are
+    rounded to ``ndigits`` decimals (None: not rounded); a size that would round to 0 is kept
+    unrounded.  Order and every other field are kept."""
     if not parts:
         raise ValueError("cannot normalise a shape with no parts")
     lo, hi = bounds(parts)
@@ -169,10 +170,7 @@ def _fields(obj: Any, keys: Sequence[str], where: _Where, what: str = "record") 
 def _number(value: Any, what: str, where: _Where) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise where.error(f"{what} is not a number: {value!r}")
-    try:
-        x = float(value)
-    except OverflowError:
-        x = math.inf
+    x = float(value) if isinstance(value, float) or abs(value) < 10 ** 308 else math.inf
     if not math.isfinite(x):
         raise where.error(f"{what} is not finite: {value!r}")
     return x
@@ -328,17 +326,12 @@ def load_partnet_boxes(path: str | os.PathLike[str], ids: Iterable[str] | None =
     wanted = [(i, _Where(str(path), f"id {i!r}")) for i in (ids or ())]
     if list_file is not None:
         wanted += _id_list(list_file)
-    if wanted:
-        chosen, seen = [], set()
-        for rid, where in wanted:
-            if rid not in shapes:
-                raise where.error("no such record" if where.file == str(path)
-                                  else f"no such record in {path}")
-            if rid not in seen:
-                seen.add(rid)
-                chosen.append(shapes[rid])
-    else:
-        chosen = list(shapes.values())
+    for rid, where in wanted:
+        if rid not in shapes:
+            raise where.error("no such record" if where.file == str(path)
+                              else f"no such record in {path}")
+    chosen = [shapes[r] for r in dict.fromkeys(r for r, _ in wanted)] if wanted else list(
+        shapes.values())
     return [s for s in chosen if _matches(s.parts, label_query)
             and (category is None or s.category == category)]
 
@@ -399,7 +392,8 @@ def load_partnet_hierarchy(path: str | os.PathLike[str], depth: int | None = Non
     category = None
     while stack:
         node, labels, at, level = stack.pop()
-        where = _Where(str(path), f"node at {at}" + (f" ({'/'.join(labels)}/...)" if labels else ""))
+        under = f" under {'/'.join(labels)}" if labels else ""
+        where = _Where(str(path), f"node at {at}{under}")
         node = _fields(node, ("label", "box"), where, "node")
         label = _text(node["label"], "'label'", where)
         labels = labels + (label,)  # type: ignore[operator]
@@ -416,10 +410,10 @@ def load_partnet_hierarchy(path: str | os.PathLike[str], depth: int | None = Non
             continue
         center, size, tilt = axis_align(box, where)
         parts.append(SeedPart(label, center, size, "/".join(labels), round(tilt, 3)))
+        if len(parts) > max_parts:
+            sid = shape_id or f"{category}_{path.stem}"
+            raise SeedFormatError(path, f"shape {sid!r}", f"has over max_parts={max_parts} parts")
     sid = shape_id or f"{category}_{path.stem}"
-    if len(parts) > max_parts:
-        raise SeedFormatError(path, f"shape {sid!r}",
-                              f"has {len(parts)} parts (more than max_parts={max_parts})")
     what = "leaves" if depth is None else f"nodes at depth {depth}"
     worst = max(p.tilt_deg or 0.0 for p in parts)
     desc = (f"PartNet hierarchy {path.name}: {what}, boxes made axis-aligned "

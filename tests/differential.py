@@ -1,0 +1,99 @@
+"""Run the same library under CPython (shapedsl.pyref) and under the reference interpreter,
+and reduce both outcomes to comparable values: exact reprs of every part field (so int vs
+float and the last bit of a float count) or the CPython exception class name."""
+from __future__ import annotations
+
+import math
+import random
+
+import shapedsl
+from shapedsl import pyref
+from shapedsl.library import NO_DEFAULT
+from shapedsl.values import FIELDS
+
+FRAMES = [(0.8, 0.6, 0.7, 0.1, -0.2, 0.05), (1.0, 1.0, 1.0, 0.0, 0.0, 0.0), (0.45, 1.3, 0.35, -0.4, 0.6, 0.25)]
+
+
+def _fields(p):
+    return tuple(repr(getattr(p, k)) for k in FIELDS) + (repr(getattr(p, "name", None)),)
+
+
+def _valid(p) -> bool:
+    vals = [getattr(p, k, None) for k in FIELDS]
+    return all(type(v) in (int, float) and math.isfinite(v) for v in vals) and all(v > 0 for v in vals[:3])
+
+
+def normalise_cpython(result):
+    if not isinstance(result, list):
+        return ("InvalidOutput",)
+    if not all(all(hasattr(p, k) for k in FIELDS) and _valid(p) for p in result):
+        return ("InvalidOutput",)
+    return ("ok", tuple(_fields(p) for p in result))
+
+
+def run_cpython(ns, name, frame, kwargs, seed=0):
+    random.seed(seed)
+    try:
+        cf = ns["CoordFrame"](*frame)
+        return normalise_cpython(ns[name](cf, **kwargs))
+    except Exception as exc:  # noqa: BLE001 - any CPython exception is an outcome
+        return ("raise", type(exc).__name__)
+
+
+def run_shapedsl(lib, name, frame, kwargs, seed=0):
+    try:
+        parts = lib.call(name, shapedsl.CoordFrame(*frame), seed=seed, **kwargs)
+        return ("ok", tuple(_fields(p) for p in parts))
+    except shapedsl.UserCodeError as exc:
+        return ("raise", exc.error_type)
+    except shapedsl.InvalidOutputError:
+        return ("InvalidOutput",)
+
+
+def cpython_namespace(source: str, filename: str) -> dict:
+    ns = pyref.namespace()
+    exec(compile(source, filename, "exec"), ns)  # the test corpus is ours, not untrusted
+    # a copied preamble redefines Part/CoordFrame; the language uses the built-in ones
+    fresh = pyref.namespace()
+    for k in ("Part", "CoordFrame", "make_part", "group_parts"):
+        ns[k] = fresh[k]
+    for k, v in list(ns.items()):
+        if callable(v) and getattr(v, "__globals__", None) is ns:
+            pass
+    return ns
+
+
+def parameter_sets(info, rng: random.Random, n: int = 4):
+    params = [p for p in info.signature.shape_params]
+    if any(p.default is NO_DEFAULT for p in params):
+        return []
+    base = {p.name: p.default for p in params}
+    out = [dict(base)]
+    for p in params:
+        d = p.default
+        if type(d) is bool:
+            out.append(dict(base, **{p.name: not d}))
+        elif p.options:
+            out.extend(dict(base, **{p.name: o}) for o in p.options if o != d)
+        elif type(d) is int:
+            out.extend(dict(base, **{p.name: v}) for v in (d + 1, max(0, d - 1), d + 3))
+        elif type(d) is float:
+            out.append(dict(base, **{p.name: d * 0.7}))
+            out.append(dict(base, **{p.name: d * 1.3}))
+    for _ in range(n):
+        s = {}
+        for p in params:
+            d = p.default
+            if type(d) is bool:
+                s[p.name] = rng.random() < 0.5
+            elif p.options:
+                s[p.name] = rng.choice(p.options)
+            elif type(d) is int:
+                s[p.name] = rng.randint(max(0, d - 2), d + 3)
+            elif type(d) is float:
+                lo, hi = p.range or (d * 0.5, d * 1.5)
+                s[p.name] = rng.uniform(lo, hi)
+            else:
+                s[p.name] = d
+        out.append(s)
+    return out
