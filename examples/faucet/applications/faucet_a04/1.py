@@ -1,0 +1,10 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Two-handle faucet with knob handles.
+    parts = []
+    parts += base_plate(group_parts(parts_in_shape, [0, 1, 2, 3]), num_mounts=3, plate_height=0.5, mount_width=0.5, mount_depth=0.7)
+    parts += handle_pair(group_parts(parts_in_shape, [4, 5, 6, 7]), handle_width=0.25, handle_style="knob", stem_height=0.6)
+    parts += spout(group_parts(parts_in_shape, [8, 9, 10]), tube_depth=0.26, run_height=0.2, outlet_height=0.15, has_outlet=True)
+    return parts

@@ -1,0 +1,31 @@
+from typing import List
+
+
+def base_plate(CF: CoordFrame, num_mounts: int = 1, plate_height: float = 0.4,
+               mount_width: float = 0.6, mount_depth: float = 0.5) -> List[Part]:
+    """
+    Description: The deck part of a faucet: a flat plate filling the bottom plate_height of the
+        frame over its full width and depth, with num_mounts mounting collars standing on it and
+        reaching the top of the frame. The width of the frame is split into num_mounts equal
+        slots and each collar is centred in its slot (and in depth); a collar is mount_width of
+        its slot wide and mount_depth of the frame deep. Spouts and handles sit on the collars.
+    Parts:
+        plate: one surface_base box.
+        mounts: num_mounts surface_base boxes, left to right.
+        Valid options: [num_mounts + 1]
+    Parameters:
+        num_mounts (int): number of mounting collars, range [1, 4].
+        plate_height (float): plate thickness as a fraction of the frame height, range [0.1, 0.9].
+        mount_width (float): collar width as a fraction of its slot width, range [0.1, 1.0].
+        mount_depth (float): collar depth as a fraction of the frame depth, range [0.1, 1.0].
+    """
+    plate_h = CF.height * plate_height
+    mount_h = CF.height - plate_h
+    slot = CF.width / num_mounts
+    base_y = CF.y_pos - CF.height / 2
+    parts = [make_part("surface_base", CF.width, plate_h, CF.depth, CF.x_pos, base_y + plate_h / 2, CF.z_pos)]
+    for i in range(1, num_mounts):
+        x = CF.x_pos - CF.width / 2 + slot * i - slot / 2
+        parts.append(make_part("surface_base", slot * mount_width, mount_h, CF.depth * mount_depth, x,
+                               base_y + plate_h + mount_h / 2, CF.z_pos))
+    return parts

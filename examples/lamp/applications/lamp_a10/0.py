@@ -1,0 +1,8 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Pendant without canopy: three chain links and a solid shade over the bulb.
+    chain = hanging_chain(group_parts(parts_in_shape, [0, 1, 2]), num_links=3, link_thickness=0.35)
+    head = shade_with_bulb(group_parts(parts_in_shape, [3, 4]), shade_height=0.8, bulb_width=0.4, shade_style="solid")
+    return chain + head
