@@ -19,7 +19,7 @@ from typing import Any, Optional
 from shapedsl.diagnostics import (Diagnostic, InvalidOutputError, ResourceLimitError, Severity,
                                   ShapeDSLError, Span, UserCodeError, error, warning)
 from shapedsl.ir import T
-from shapedsl.library import FunctionInfo, Library, ParamInfo, build_module, read_file
+from shapedsl.library import FunctionInfo, Library, ParamInfo, search_dirs_for, build_module, read_file
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.values import CoordFrame, Part, bounding_frame
 
@@ -100,7 +100,7 @@ def check_file(path: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed
         data = read_file(p, limits)
     except ShapeDSLError as exc:
         return FileReport(str(path), None, list(exc.diagnostics), io_error=True)
-    return check_source(data, str(path), probes, limits, seed, search_dirs=(p.parent, p.parent.parent))
+    return check_source(data, str(path), probes, limits, seed, search_dirs=search_dirs_for(p))
 
 
 def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS,
@@ -120,6 +120,9 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
         report.functions.append(fr)
         if info.kind == "library":
             report.diagnostics.extend(_doc_checks(info))
+            if info.is_stub:
+                fr.kind = "interface"
+                continue
             if not any(d.is_error and d.code in ("SD405",) and d.span.file == filename for d in report.diagnostics):
                 report.diagnostics.extend(_Prober(lib, info, fr, probes, seed).run())
     return report

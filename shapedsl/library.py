@@ -80,6 +80,11 @@ class FunctionInfo:
     valid_options_ir: Optional[tuple] = None   # lowered Valid-options expressions
     tier: str = "subset"
 
+    @property
+    def is_stub(self) -> bool:
+        """An interface declaration: the body is only `...` or `pass`."""
+        return all(isinstance(st, ir.Pass) for st in self.defn.body)
+
 
 def _kind_of(defn: ir.FunctionDef) -> str:
     if defn.name == "sample_shape":
@@ -349,10 +354,16 @@ def load_library(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> Li
         key = None
     if key is not None and key in _LIB_CACHE:
         return _LIB_CACHE[key]
-    lib = compile_library(read_file(p, limits), str(path), limits, search_dirs=(p.parent, p.parent.parent))
+    lib = compile_library(read_file(p, limits), str(path), limits, search_dirs=search_dirs_for(p))
     if key is not None:
         _LIB_CACHE[key] = lib
     return lib
+
+
+def search_dirs_for(path: Path) -> tuple[Path, ...]:
+    """Where `from library import ...` looks: beside the file, then up to two parents
+    (applications live in applications/<shape>/<k>.py below their interface.py)."""
+    return (path.parent, path.parent.parent, path.parent.parent.parent)
 
 
 class Program:
@@ -372,7 +383,7 @@ class Program:
 
 def load_program(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> Program:
     p = Path(path)
-    return Program(compile_library(read_file(p, limits), str(path), limits, search_dirs=(p.parent, p.parent.parent)))
+    return Program(compile_library(read_file(p, limits), str(path), limits, search_dirs=search_dirs_for(p)))
 
 
 def compile_program(source: bytes | str, filename: str = "<program>", search_dirs: tuple = (),
