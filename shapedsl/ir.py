@@ -315,3 +315,20 @@ class Module:
     imports: tuple[tuple[str, str, Optional[str]], ...]   # (bound name, "math"|"random", attribute or None)
     library_imports: tuple[tuple[str, tuple[str, ...], Span], ...] = field(default=())
     # ^ (module, names or ("*",), span): `from library import ...` in program files
+
+
+def walk(node):
+    """Every IR node below (and including) ``node``, depth-first, iteratively."""
+    stack = [node]
+    while stack:
+        n = stack.pop()
+        if isinstance(n, (tuple, list)):
+            stack.extend(reversed(n))
+            continue
+        if not hasattr(n, "__dataclass_fields__") or isinstance(n, Span):
+            continue
+        yield n
+        for name in reversed(n.__dataclass_fields__):
+            child = getattr(n, name)
+            if isinstance(child, (tuple, list)) or hasattr(child, "__dataclass_fields__"):
+                stack.append(child)

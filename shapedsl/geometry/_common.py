@@ -1,0 +1,143 @@
+"""Shared plumbing of the geometry stage: its errors, optional-dependency imports, validation of
+parts into a box array, and atomic file writes.
+
+Every error here is a :class:`~shapedsl.diagnostics.ShapeDSLError`, so the ``shapedsl`` command
+prints its message and exits 1 without a traceback.
+"""
+from __future__ import annotations
+
+import importlib
+import math
+import os
+import tempfile
+from pathlib import Path
+from types import ModuleType
+from typing import Any, Optional, Sequence
+
+import numpy as np
+
+from shapedsl.diagnostics import ShapeDSLError
+
+#: How to install what the geometry stage needs beyond the core dependencies.
+INSTALL_HINT = 'pip install "shapedsl[geometry]"'
+
+_PACKAGES = {"manifold3d": "manifold3d", "trimesh": "trimesh", "PIL": "pillow", "scipy": "scipy"}
+
+
+class GeometryError(ShapeDSLError):
+    """Base of every error of the geometry stage."""
+
+
+class EmptyShapeError(GeometryError):
+    """A shape (program output, parts file) has no parts, so there is no geometry to make."""
+
+
+class DegeneratePartError(GeometryError):
+    """A part has a size <= 0 or a non-finite number, so it bounds no volume."""
+
+
+class PartCountMismatchError(GeometryError):
+    """Two executions that must correspond part by part have different part counts."""
+
+
+class GeometryInputError(GeometryError):
+    """An input file (parts JSON, seed shape, mesh) cannot be read or is malformed."""
+
+
+class MissingDependencyError(GeometryError):
+    """An optional dependency of the geometry stage is not installed."""
+
+
+class MeshBooleanError(GeometryError):
+    """The mesh boolean (manifold3d) failed or crashed."""
+
+
+def require(module: str, purpose: str) -> ModuleType:
+    """Import an optional dependency, or raise :class:`MissingDependencyError` with an install hint."""
+    try:
+        return importlib.import_module(module)
+    except ImportError as exc:
+        package = _PACKAGES.get(module.split(".")[0], module)
+        raise MissingDependencyError(
+            f"{purpose} needs the '{package}' package, which is not installed ({exc}); "
+            f"install it with: {INSTALL_HINT}") from None
+
+
+def part_name(part: Any, index: int) -> str:
+    """How messages name a part: its index and, when it has one, its label."""
+    label = getattr(part, "name", None)
+    return f"part {index}" + (f" ('{label}')" if label else "")
+
+
+def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
+    """Validate ``parts`` and return them as an ``(n, 6)`` float64 array of
+    ``(x_pos, y_pos, z_pos, width, height, depth)`` rows: box centres then sizes.
+
+    Raises :class:`EmptyShapeError` for no parts and :class:`DegeneratePartError` for a size
+    <= 0 or a non-finite number (naming the first bad part).
+    """
+    parts = list(parts)
+    if not parts:
+        raise EmptyShapeError(f"{what} has no parts: there is no geometry to make")
+    rows = np.empty((len(parts), 6), dtype=np.float64)
+    for i, p in enumerate(parts):
+        try:
+            row = (p.x_pos, p.y_pos, p.z_pos, p.width, p.height, p.depth)
+            rows[i] = [float(v) for v in row]
+        except (AttributeError, TypeError, ValueError):
+            raise GeometryInputError(f"{what}: item {i} is a {type(p).__name__}, not a Part "
+                                     "with numeric sizes and position") from None
+    bad = ~np.isfinite(rows).all(axis=1)
+    if bad.any():
+        i = int(np.flatnonzero(bad)[0])
+        raise DegeneratePartError(f"{what}: {part_name(parts[i], i)} has a non-finite size or "
+                                  f"position {tuple(rows[i])}")
+    flat = (rows[:, 3:] <= 0).any(axis=1)
+    if flat.any():
+        i = int(np.flatnonzero(flat)[0])
+        w, h, d = rows[i, 3:]
+        raise DegeneratePartError(f"{what}: {part_name(parts[i], i)} is degenerate: size "
+                                  f"(width, height, depth) = ({w:g}, {h:g}, {d:g}); every size must be > 0"
+                                  + (f" ({int(flat.sum()) - 1} more degenerate parts)" if flat.sum() > 1 else ""))
+    return rows
+
+
+def box_bounds(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Per-box min and max corners, each ``(n, 3)``."""
+    half = boxes[:, 3:] / 2
+    return boxes[:, :3] - half, boxes[:, :3] + half
+
+
+def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
+    """Write ``data`` to ``path`` atomically: a temporary file in the same directory, flushed,
+    then ``os.replace``d onto the target (so a reader never sees a half-written file)."""
+    path = Path(path)
+    if isinstance(data, str):
+        data = data.encode("utf-8")
+    directory = path.parent if str(path.parent) else Path(".")
+    if not directory.is_dir():
+        raise GeometryError(f"{path}: cannot write: directory {directory} does not exist")
+    fd: Optional[int] = None
+    tmp = ""
+    try:
+        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
+        with os.fdopen(fd, "wb") as fh:
+            fd = None
+            fh.write(data)
+            fh.flush()
+            os.fsync(fh.fileno())
+        os.replace(tmp, path)
+        tmp = ""
+    except OSError as exc:
+        raise GeometryError(f"{path}: cannot write: {exc.strerror or exc}") from None
+    finally:
+        if fd is not None:
+            os.close(fd)
+        if tmp:
+            Path(tmp).unlink(missing_ok=True)
+    return path
+
+
+def fmt_float(v: float) -> str:
+    """A compact, exact-enough decimal for messages and JSON."""
+    return "nan" if math.isnan(v) else f"{v:.6g}"
