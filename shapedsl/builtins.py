@@ -57,7 +57,7 @@ def _counted(rt, obj):
 def _key(rt, kwargs: dict) -> dict:
     if "key" in kwargs and kwargs["key"] is not None:
         fn = kwargs["key"]
-        kwargs = dict(kwargs, key=lambda v: rt.call_value(fn, [v]))
+        kwargs = dict(kwargs, key=lambda v: rt.call_value(fn, [v], {}, rt.span))
     return kwargs
 
 

@@ -106,7 +106,9 @@ def check_file(path: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed
 def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS,
                  seed: int = 0, search_dirs: tuple = ()) -> FileReport:
     built = build_module(data, filename, limits, tuple(Path(d) for d in search_dirs))
-    report = FileReport(filename, built.source or (data if isinstance(data, str) else None), list(built.diagnostics))
+    shown = built.source or (data if isinstance(data, str) else data.decode("utf-8", "replace"))
+    shown = shown.lstrip("\ufeff").replace("\r\n", "\n")
+    report = FileReport(filename, shown, list(built.diagnostics))
     if built.module is None or report.errors:
         return report
     try:
@@ -119,7 +121,7 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
         fr = FunctionReport(name, info.kind)
         report.functions.append(fr)
         if info.kind == "library":
-            report.diagnostics.extend(_doc_checks(info))
+            report.diagnostics.extend(_doc_checks(info, lib.source))
             if info.is_stub:
                 fr.kind = "interface"
                 continue
@@ -129,14 +131,22 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
 
 
 # ----------------------------------------------------------------- doc-string schema
-def _doc_checks(info: FunctionInfo) -> list[Diagnostic]:
+def _line_span(source: str, file: str, line: int) -> Span:
+    """A span on the first non-blank character of a source line."""
+    lines = source.split("\n")
+    text = lines[line - 1] if 0 < line <= len(lines) else ""
+    col = len(text) - len(text.lstrip()) + 1
+    return Span(file, line, col, line, max(col + 1, len(text.rstrip()) + 1))
+
+
+def _doc_checks(info: FunctionInfo, source: str = "") -> list[Diagnostic]:
     out: list[Diagnostic] = []
     sp = info.span
     doc = info.doc
     if doc is None:
         return [error("SD401", sp, f"library function '{info.name}' has no doc-string",
                       "add Description:, Parts: (with Valid options:) and Parameters: fields")]
-    doc_span = Span(sp.file, info.defn.doc_line or sp.line, 1)
+    doc_span = _line_span(source, sp.file, info.defn.doc_line or sp.line)
     for fld in ("description", "parts", "parameters"):
         if fld not in doc.fields and not (fld == "parameters" and not info.signature.shape_params):
             out.append(error("SD402", doc_span, f"doc-string of '{info.name}' has no '{fld.capitalize()}:' field"))
@@ -151,11 +161,11 @@ def _doc_checks(info: FunctionInfo) -> list[Diagnostic]:
             continue
         if p.type is T.STR:
             if not pdoc.options:
-                out.append(error("SD404", Span(sp.file, pdoc.line, 1),
+                out.append(error("SD404", _line_span(source, sp.file, pdoc.line),
                                  f"str parameter '{p.name}' does not list its options",
                                  'write them as quoted strings: one of "a", "b"'))
             elif p.has_default and p.default not in pdoc.options:
-                out.append(error("SD404", Span(sp.file, pdoc.line, 1),
+                out.append(error("SD404", _line_span(source, sp.file, pdoc.line),
                                  f"default {p.default!r} of '{p.name}' is not one of its options {list(pdoc.options)}"))
         if not p.has_default:
             out.append(warning("SD306", p_span(info, p), f"parameter '{p.name}' has no default value"))
@@ -163,7 +173,7 @@ def _doc_checks(info: FunctionInfo) -> list[Diagnostic]:
             out.append(warning("SD306", p_span(info, p), f"parameter '{p.name}' has no float/int/bool/str annotation"))
     for dname, pdoc in doc.params.items():
         if dname not in names and dname not in ("CF", "G_CF"):
-            out.append(warning("SD406", Span(sp.file, pdoc.line, 1),
+            out.append(warning("SD406", _line_span(source, sp.file, pdoc.line),
                                f"documented parameter '{dname}' is not a parameter of '{info.name}'"))
     return out
 

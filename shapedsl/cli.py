@@ -17,6 +17,19 @@ def _fail(message: str, code: int = 2):
     sys.exit(code)
 
 
+def _sources(exc: ShapeDSLError) -> dict[str, str]:
+    """The text of every file a diagnostic points into, for source lines and carets."""
+    out = {}
+    for d in exc.diagnostics:
+        if d.span.file not in out:
+            try:
+                raw = Path(d.span.file).read_bytes()[:2_000_000]
+                out[d.span.file] = raw.decode("utf-8", "replace").lstrip("\ufeff").replace("\r\n", "\n")
+            except OSError:
+                pass
+    return out
+
+
 class _Group(click.Group):
     def invoke(self, ctx):
         try:
@@ -24,8 +37,8 @@ class _Group(click.Group):
         except (click.exceptions.Exit, click.exceptions.Abort, click.ClickException, SystemExit):
             raise
         except ShapeDSLError as exc:
-            click.echo(exc.render(), err=True)
-            sys.exit(1)
+            click.echo(exc.render(_sources(exc)), err=True)
+            sys.exit(2 if any(d.code == "SD007" for d in exc.diagnostics) else 1)
         except KeyboardInterrupt:
             _fail("interrupted", 130)
         except Exception as exc:  # pragma: no cover - a bug in shapedsl, not in the input

@@ -29,9 +29,10 @@ _RANGES = [
     re.compile(rf"between\s+({_NUM})\s+and\s+({_NUM})", re.I),
     re.compile(rf"from\s+({_NUM})\s+to\s+({_NUM})", re.I),
     re.compile(rf"[\[(]\s*({_NUM})\s*,\s*({_NUM})\s*[\])]"),
-    re.compile(rf"\b({_NUM})\s*(?:-|–|to|\.\.)\s*({_NUM})\b"),
+    re.compile(rf"(?<![\w.])({_NUM})\s*(?:-|–|to|\.\.)\s*({_NUM})(?!\w)(?!\.\d)"),
 ]
-_QUOTED = re.compile(r"\"([^\"\n]*)\"|'([^'\n]*)'")
+# double-quoted, or single-quoted where the quote is not an apostrophe ("the leg's width")
+_QUOTED = re.compile(r"\"([^\"\n]*)\"|(?<![A-Za-z0-9])'([^'\n]*)'(?![A-Za-z0-9])")
 
 
 @dataclass(frozen=True)

@@ -85,7 +85,7 @@ class Interpreter:
         self.env: Optional[Env] = None
         self.globals: dict = {}
         self.origin: Optional[str] = None
-        self.span: Span = Span.unknown()
+        self.span: Optional[Span] = None      # the statement running; None before the first
         self.retval: Any = None
 
     # ------------------------------------------------------------ budget (used by builtins too)

@@ -189,7 +189,14 @@ def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMI
         if lib is None:
             return None
         imported[name] = lib
-        return set(lib.state.globals)
+        sigs = {}
+        for n in lib.state.globals:
+            info = lib.functions.get(n)
+            sigs[n] = None
+            if info is not None:
+                names = [p.name for p in info.signature.params]
+                sigs[n] = (names, sum(not p.has_default for p in info.signature.params))
+        return sigs
 
     diags: list[Diagnostic] = []
     try:
@@ -301,7 +308,9 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
 def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module, diags: list):
     out = []
     for text, line in doc.valid_options:
-        span = Span(module.filename, line, 1)
+        src_line = module.source.split("\n")[line - 1] if 0 < line <= module.source.count("\n") + 1 else ""
+        col = max(1, src_line.find(text) + 1) if text in src_line else len(src_line) - len(src_line.lstrip()) + 1
+        span = Span(module.filename, line, col, line, col + len(text))
         try:
             tree = parse_text(text + "\n", module.filename, start="eval_input")
             check_tree_shape(tree, module.filename)
@@ -309,7 +318,7 @@ def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module
             low.globals = set(module.functions) | {c.targets[0].id for c in module.constants
                                                    if isinstance(c.targets[0], ir.Name)}
             low.scopes.append(_Scope({p.name for p in defn.params}, True, qualname=defn.name))
-            low.offset = (line, 1)
+            low.offset = (line, col)
             expr = low.testlist(tree.children[0])
         except (CompileError, _Fatal) as exc:
             msgs = [d.message for d in getattr(exc, "diagnostics", ())] + [d.message for d in low.diags] \

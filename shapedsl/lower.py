@@ -90,6 +90,7 @@ class Lowerer:
         self.offset: tuple[int, int] | None = None
         self.loop_depth = 0
         self.prelude = False          # lowering stdlib/prelude.py itself
+        self._negating = False
         self.current_fn: str = ""
         self.imports: list[tuple[str, str, Optional[str]]] = []   # (bound name, module, attribute)
         self.facades: dict[str, str] = {}                        # bound name -> "math" | "random"
@@ -208,7 +209,7 @@ class Lowerer:
                 if dotted == "typing":
                     continue
                 if dotted not in ("math", "random"):
-                    raise self.err("SD201", dn, f"'import {dotted}' is not allowed{where}",
+                    raise self.err("SD201", st, f"'import {dotted}' is not allowed{where}",
                                    "only typing, math and random can be imported")
                 bound = str(dn.children[1]) if dn.children[1] is not None else dotted
                 self.imports.append((bound, dotted, None))
@@ -246,6 +247,10 @@ class Lowerer:
                 if n not in exported:
                     raise self.err("SD602", st, f"'{n}' is not defined in {module}.py")
             self.globals.update(chosen)
+            if isinstance(exported, dict):   # name -> (parameters, n_required) of its functions
+                for n in chosen:
+                    if exported[n] is not None:
+                        self.signatures[n] = exported[n]
             lib_imports.append((module, chosen, self.span(st)))
             return
         raise self.err("SD201", st, f"'from {module} import ...' is not allowed",
@@ -548,12 +553,13 @@ class Lowerer:
         text = str(tok).replace("_", "")
         if tok.type == "IMAG_NUMBER":
             raise self.unsupported(node, "complex number")
-        if tok.type == "FLOAT_NUMBER":
-            value = float(text)
-        else:
-            value = int(text, 0)
-            if not -(1 << 63) <= value < (1 << 63):
-                raise self.err("SD209", node, "integer literal does not fit in 64 bits")
+        try:
+            value = float(text) if tok.type == "FLOAT_NUMBER" else int(text, 0)
+        except ValueError:
+            raise self.err("SD101", node, f"invalid number literal {str(tok)!r}")
+        # 2**63 is allowed only as the operand of a unary minus (see _e_factor)
+        if type(value) is int and not value <= (1 << 63) - (0 if self._negating else 1):
+            raise self.err("SD209", node, "integer literal does not fit in 64 bits")
         return ir.Const(value, self.span(node))
 
     def _e_strings(self, node):
@@ -659,7 +665,7 @@ class Lowerer:
                 if any(k.name == kname for k in keywords):
                     raise self.err("SD101", a, f"keyword argument repeated: {kname}")
                 keywords.append(ir.Keyword(kname, self.expr(a.children[1]), self.span(a)))
-            elif isinstance(a, Tree) and a.data == "genexp":
+            elif isinstance(a, Tree) and a.data == "bare_genexp":
                 if len(arglist.children) != 1:
                     raise self.err("SD101", a, "generator expression must be parenthesized")
                 args.append(self._comprehension(a.children[0], ir.CompKind.GEN, a))
@@ -758,7 +764,12 @@ class Lowerer:
         sym = str(op_tok)
         if sym == "~":
             raise self.unsupported(op_tok, "bitwise operator '~'")
-        return _fold(ir.UnaryOp(Op.NEG if sym == "-" else Op.POS, self.expr(operand), self.span(node)))
+        self._negating = sym == "-" and isinstance(operand, Tree) and operand.data == "number"
+        try:
+            value = self.expr(operand)
+        finally:
+            self._negating = False
+        return _fold(ir.UnaryOp(Op.NEG if sym == "-" else Op.POS, value, self.span(node)))
 
     def _e_not_op(self, node):
         return ir.UnaryOp(Op.NOT, self.expr(node.children[0]), self.span(node))
@@ -850,7 +861,8 @@ def _assigned_names(stmts) -> set[str]:
             stack.extend(c for c in st.children[2:] if c is not None)
         elif kind == "funcdef":
             names.add(normalize_name(str(st.children[0])))
-        elif kind in ("if_stmt", "while_stmt", "elif_clause", "suite", "simple_stmt"):
+        elif kind in ("if_stmt", "while_stmt", "elif_clause", "suite", "simple_stmt", "try_stmt",
+                      "except_clause", "with_stmt"):
             stack.extend(c for c in st.children if isinstance(c, Tree))
     return names
 

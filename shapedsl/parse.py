@@ -26,6 +26,109 @@ _BIDI = set("\u202a\u202b\u202c\u202d\u202e\u2066\u2067\u2068\u2069\u200e\u200f\
 _ZERO_WIDTH = set("\u200b\u200c\u200d\u2060\ufeff")
 
 
+class _Scan:
+    """One pass over the text outside strings and comments: brackets and indentation."""
+
+    def __init__(self, text: str):
+        self.unclosed: list[tuple[str, int, int]] = []      # brackets open at the end
+        self.too_deep: tuple[int, int] | None = None        # first bracket past the limit
+        self.max_depth = 0
+        self.tab_error: int | None = None                   # line of inconsistent tabs/spaces
+        self.indent_levels = 0
+        self.deep_indent_line: int | None = None
+        self._run(text)
+
+    def _run(self, text: str, limit: int = 10 ** 9) -> None:
+        stack: list[tuple[str, int, int]] = []
+        indents = [(0, 0)]
+        line, col, i, n = 1, 1, 0, len(text)
+        at_line_start, continued = True, False
+        while i < n:
+            ch = text[i]
+            if at_line_start:
+                at_line_start = False
+                j = i
+                while j < n and text[j] in " \t\f":
+                    j += 1
+                blank = j >= n or text[j] in "#\n"
+                if not stack and not continued and not blank:
+                    ws = text[i:j]
+                    c8 = len(ws.replace("\f", "").expandtabs(8))
+                    c1 = len(ws.replace("\f", ""))
+                    top8, top1 = indents[-1]
+                    if c8 > top8:
+                        if c1 <= top1 and self.tab_error is None:
+                            self.tab_error = line
+                        indents.append((c8, c1))
+                        if len(indents) - 1 > self.indent_levels:
+                            self.indent_levels = len(indents) - 1
+                            if self.indent_levels > 100 and self.deep_indent_line is None:
+                                self.deep_indent_line = line
+                    else:
+                        while len(indents) > 1 and c8 < indents[-1][0]:
+                            indents.pop()
+                        if c8 == indents[-1][0] and c1 != indents[-1][1] and self.tab_error is None:
+                            self.tab_error = line
+                continued = False
+                col += j - i
+                i = j
+                continue
+            if ch == "#":
+                while i < n and text[i] != "\n":
+                    i += 1
+                continue
+            if ch == "\\" and i + 1 < n and text[i + 1] == "\n":
+                continued = True
+                i += 2
+                line, col, at_line_start = line + 1, 1, True
+                continue
+            if ch in "'\"":
+                i, line, col = self._skip_string(text, i, line, col)
+                continue
+            if ch in "([{":
+                stack.append((ch, line, col))
+                if len(stack) > self.max_depth:
+                    self.max_depth = len(stack)
+                    if self.too_deep is None and len(stack) > 100:
+                        self.too_deep = (line, col)
+            elif ch in ")]}" and stack:
+                stack.pop()
+            if ch == "\n":
+                line, col, i, at_line_start = line + 1, 1, i + 1, True
+                continue
+            i += 1
+            col += 1
+        self.unclosed = stack
+
+    @staticmethod
+    def _skip_string(text: str, i: int, line: int, col: int):
+        q = text[i:i + 3] if text[i:i + 3] in ('"""', "'''") else text[i]
+        # a prefix like r/f/b was consumed as part of a name before; look back for 'r'
+        raw = i > 0 and text[i - 1] in "rR" or i > 1 and text[i - 2] in "rR" and text[i - 1] in "bBfFuU"
+        i += len(q)
+        col += len(q)
+        n = len(text)
+        while i < n:
+            if text.startswith(q, i):
+                return i + len(q), line, col + len(q)
+            ch = text[i]
+            if ch == "\\" and not raw and i + 1 < n:
+                if text[i + 1] == "\n":
+                    line, col = line + 1, 1
+                else:
+                    col += 2
+                i += 2
+                continue
+            if ch == "\n":
+                if len(q) == 1:
+                    return i, line, col          # unterminated: let the parser report it
+                line, col = line + 1, 1
+            else:
+                col += 1
+            i += 1
+        return i, line, col
+
+
 def read_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS) -> str:
     """Decode and sanity-check source.  Accepts a BOM, CRLF line ends and tabs."""
     def fail(code: str, line: int, col: int, msg: str, hint: str | None = None):
@@ -65,6 +168,14 @@ def read_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMIT
                 fail("SD002", lineno, col, f"control character U+{ord(ch):04X} in source")
     if not text.endswith("\n"):
         text += "\n"
+    scan = _Scan(text)
+    if scan.too_deep is not None and scan.max_depth > limits.max_nesting:
+        line, col = scan.too_deep
+        fail("SD005", line, col, f"brackets nested more than {limits.max_nesting} deep")
+    if scan.deep_indent_line is not None:
+        fail("SD005", scan.deep_indent_line, 1, "too many levels of indentation (more than 100)")
+    if scan.tab_error is not None:
+        fail("SD103", scan.tab_error, 1, "inconsistent use of tabs and spaces in indentation")
     return text
 
 
@@ -123,10 +234,17 @@ def _syntax_error(exc: UnexpectedInput, filename: str, text: str) -> Diagnostic:
         return error("SD102", Span(filename, len(last), len(last[-1]) + 1),
                      "unexpected end of input", _expected_hint(exc.expected))
     if tok.type in ("_INDENT", "_DEDENT"):
-        line = tok.line or line
+        # the indenter's tokens carry the position of the newline before the indented line
+        line = (tok.end_line or tok.line or line) if tok.type == "_INDENT" else (tok.line or line)
         return error("SD103", Span(filename, line, 1, line, 2),
                      "unexpected indentation" if tok.type == "_INDENT" else "unexpected end of block")
     line, col = tok.line or line, tok.column or col
+    src_line = text.split("\n")[line - 1] if 0 < line <= text.count("\n") + 1 else ""
+    stripped = src_line.lstrip()
+    if stripped.startswith("match ") and stripped.rstrip().endswith(":"):
+        mcol = len(src_line) - len(stripped) + 1
+        return error("SD200", Span(filename, line, mcol, line, mcol + 5), "unsupported: match statement",
+                     "use if/elif/else")
     end = col + max(1, len(str(tok))) if tok.type != "_NEWLINE" else col + 1
     return error("SD101", Span(filename, line, col, line, end),
                  f"unexpected {_describe(tok)}", _expected_hint(exc.expected))
@@ -147,6 +265,11 @@ def parse_text(text: str, filename: str, start: str = "file_input") -> Tree:
         return _parser().parse(text, start=start)
     except UnexpectedInput as exc:
         diag = _syntax_error(exc, filename, text)
+        unclosed = _Scan(text).unclosed
+        if unclosed and start == "file_input":
+            ch, line, col = unclosed[0]
+            if (line, col) < (diag.span.line, diag.span.col):
+                diag = error("SD101", Span(filename, line, col, line, col + 1), f"'{ch}' was never closed")
     except DedentError as exc:
         diag = error("SD103", _dedent_span(str(exc), filename, text), "unindent does not match any outer indentation level")
     except (LarkError, RecursionError) as exc:  # pragma: no cover - defensive

@@ -39,7 +39,8 @@ def decode_plain(token: str) -> str:
 
 def decode_segment(prefix: str, quote: str, segment: str) -> str:
     plain = prefix.replace("f", "")
-    return ast.literal_eval(f"{plain}{quote}{segment}{quote}")
+    # the sentinel keeps a raw segment that ends in a backslash (rf"\{x}") a valid literal
+    return ast.literal_eval(f"{plain}{quote}{segment}a{quote}")[:-1]
 
 
 def _advance(line: int, col: int, text: str) -> tuple[int, int]:
@@ -55,8 +56,22 @@ def split_fstring(token: str, line: int, col: int):
     pos_line, pos_col = _advance(line, col, token[: len(prefix) + len(quote)])
     i, n, literal = 0, len(body), []
     out: list = []
+    raw = "r" in prefix
     while i < n:
         ch = body[i]
+        if ch == "\\" and not raw and i + 1 < n:
+            # an escape: copy it whole; \N{NAME} braces are not a field
+            if body[i + 1] == "N" and body[i + 2: i + 3] == "{":
+                end = body.find("}", i + 3)
+                if end < 0:
+                    l, c = _advance(pos_line, pos_col, body[:i])
+                    raise LiteralError("malformed \\N character escape", l, c)
+                literal.append(body[i: end + 1])
+                i = end + 1
+            else:
+                literal.append(body[i: i + 2])
+                i += 2
+            continue
         if ch == "{" and body[i + 1: i + 2] == "{":
             literal.append("{{")
             i += 2

@@ -23,7 +23,8 @@ class _Box:
     def __setattr__(self, key, value):
         raise AttributeError(f"'{type(self).__name__}' object is read-only")
 
-    __delattr__ = __setattr__
+    def __delattr__(self, key):
+        raise AttributeError(f"'{type(self).__name__}' object is read-only")
 
     @property
     def dimensions(self) -> tuple:

@@ -9,6 +9,18 @@ manifold3d is native code: a crash there would take the caller down with it.  Wi
 ``isolate=True`` :func:`run_union` runs the boolean in ``python -m shapedsl.geometry._boolean``,
 sending the boxes on stdin and reading the result on stdout (``.npy`` / ``.npz`` bytes), and
 turns a crash (a signal, a non-zero exit) into :class:`MeshBooleanError`.
+
+Touching parts: manifold3d resolves exactly coincident faces by symbolic perturbation, which
+may keep two face-to-face touching boxes as two shells with coincident faces (seen for a chair
+back standing flush on its seat), leaving interior faces in the "union".  So every box is first
+grown by ``eps = GROW * extent`` on every side (``extent`` the largest coordinate magnitude),
+which turns touching into a sliver of overlap that the union merges.  Every vertex of the
+result lies on grown box planes and is snapped back onto the original plane; vertices that
+land on the same point are merged and the triangles that collapse are dropped.  When that
+leaves a closed, consistently oriented mesh (always, unless parts touch only along an edge
+or at a corner, where a closed mesh cannot have merged vertices), it is the result, with exact
+coordinates; otherwise the grown union itself is (a true manifold, parts touching along an
+edge joined by a neck ``2 * eps`` wide, coordinates within ``eps`` of exact).
 """
 from __future__ import annotations
 
@@ -23,13 +35,57 @@ import numpy as np
 from shapedsl.geometry._common import MeshBooleanError, require
 
 
+#: Relative amount by which boxes are grown before the boolean (see the module doc-string).
+GROW = 1e-9
+
+
+def _snap(verts: np.ndarray, lo: np.ndarray, hi: np.ndarray, eps: float) -> np.ndarray:
+    """Move each vertex coordinate lying on a grown box plane back onto the original plane.
+    Original planes closer than ``eps / 1000`` (the same plane, computed two ways: 0.0 + 0.1/2
+    and 0.4 - 0.7/2) are given one coordinate, so coincident vertices become equal."""
+    out = verts.copy()
+    for a in range(3):
+        grown = np.concatenate([lo[:, a] - eps, hi[:, a] + eps])
+        orig = np.concatenate([lo[:, a], hi[:, a]])
+        values = np.sort(orig)
+        starts = np.concatenate([[True], np.diff(values) > eps / 1000])
+        rep = values[starts][np.cumsum(starts) - 1]
+        orig = rep[np.searchsorted(values, orig)]
+        order = np.argsort(grown, kind="stable")
+        grown, orig = grown[order], orig[order]
+        x = verts[:, a]
+        i = np.clip(np.searchsorted(grown, x), 1, len(grown) - 1)
+        nearer = np.where(np.abs(grown[i - 1] - x) <= np.abs(grown[i] - x), i - 1, i)
+        hit = np.abs(grown[nearer] - x) <= eps / 2
+        out[hit, a] = orig[nearer[hit]]
+    return out
+
+
+def _merge_collapsed(verts: np.ndarray, faces: np.ndarray,
+                     face_box: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Merge vertices at identical positions; drop triangles that lose a corner."""
+    uniq, inverse = np.unique(verts, axis=0, return_inverse=True)
+    f = inverse.reshape(-1)[faces]
+    keep = (f[:, 0] != f[:, 1]) & (f[:, 1] != f[:, 2]) & (f[:, 2] != f[:, 0])
+    return uniq, f[keep], face_box[keep]
+
+
+def _closed(faces: np.ndarray) -> bool:
+    from shapedsl.geometry.mesh import edges_closed
+    return edges_closed(faces)
+
+
 def union_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Union of validated boxes: ``(vertices (V, 3) float64, faces (F, 3) int64, face_box (F,))``."""
     m3d = require("manifold3d", "the mesh union")
     Manifold = m3d.Manifold
+    lo, hi = boxes[:, :3] - boxes[:, 3:] / 2, boxes[:, :3] + boxes[:, 3:] / 2
+    eps = GROW * max(float(np.abs(lo).max()), float(np.abs(hi).max()), float(boxes[:, 3:].max()))
+    grown = boxes.copy()
+    grown[:, 3:] += 2 * eps
     cubes = []
     ids = np.empty(len(boxes), dtype=np.int64)
-    for i, (cx, cy, cz, w, h, d) in enumerate(boxes.tolist()):
+    for i, (cx, cy, cz, w, h, d) in enumerate(grown.tolist()):
         cube = Manifold.cube((w, h, d), True).translate((cx, cy, cz)).as_original()
         ids[i] = cube.original_id()
         cubes.append(cube)
@@ -38,7 +94,7 @@ def union_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if status != m3d.Error.NoError:
         raise MeshBooleanError(f"the mesh union failed: manifold3d reports {status}")
     mesh = union.to_mesh64() if hasattr(union, "to_mesh64") else union.to_mesh()
-    verts = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3].copy()
+    grown_verts = np.asarray(mesh.vert_properties, dtype=np.float64)[:, :3].copy()
     faces = np.asarray(mesh.tri_verts, dtype=np.int64).reshape(-1, 3).copy()
     run_index = np.asarray(mesh.run_index, dtype=np.int64) // 3
     run_ids = np.asarray(mesh.run_original_id, dtype=np.int64)
@@ -50,7 +106,11 @@ def union_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     face_box = np.repeat(run_box, np.diff(run_index)) if len(run_ids) else np.empty(0, np.int64)
     if len(face_box) != len(faces):
         raise MeshBooleanError("the mesh union returned inconsistent face runs")
-    return verts, faces, face_box.astype(np.int64)
+    face_box = face_box.astype(np.int64)
+    snapped = _merge_collapsed(_snap(grown_verts, lo, hi, eps), faces, face_box)
+    if len(snapped[1]) and _closed(snapped[1]):
+        return snapped
+    return grown_verts, faces, face_box
 
 
 def run_union(boxes: np.ndarray, isolate: bool = False,

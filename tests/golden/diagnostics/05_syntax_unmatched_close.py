@@ -1,0 +1,3 @@
+# One ')' too many.
+# expect: SD101 3:11
+X = (1, 2))

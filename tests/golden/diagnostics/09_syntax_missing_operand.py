@@ -1,0 +1,4 @@
+# An operator with nothing after it.
+# expect: SD101 4:15
+def f(x: int) -> int:
+    return x +

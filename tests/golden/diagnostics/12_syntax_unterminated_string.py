@@ -1,0 +1,3 @@
+# A string literal that is never closed.
+# expect: SD101 3:5
+X = "abc

@@ -1,0 +1,2 @@
+# expect: SD201 2:1
+from os import path

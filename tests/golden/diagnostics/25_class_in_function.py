@@ -1,0 +1,5 @@
+# expect: SD200 3:5
+def f(x: int) -> int:
+    class Box:
+        pass
+    return x

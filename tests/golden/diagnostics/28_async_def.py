@@ -1,0 +1,3 @@
+# expect: SD200 2:1
+async def f(x: int) -> int:
+    return x

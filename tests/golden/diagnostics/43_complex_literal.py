@@ -1,0 +1,3 @@
+# expect: SD200 3:16
+def f(x: float) -> float:
+    return x + 2j

@@ -1,0 +1,3 @@
+# expect: SD301 3:16
+def f(x: int) -> int:
+    return x + foo

@@ -1,0 +1,20 @@
+# No 'Parts:' field (the Valid options line is kept under the description).
+# expect: SD402 7:5
+from typing import List
+
+
+def slab(CF: CoordFrame, t: float = 0.5, style: str = "flat") -> List[Part]:
+    """
+    Description: Two slabs stacked to fill the frame.
+        Valid options: [2]
+    Parameters:
+        t (float): share of the height taken by the bottom slab, range [0.1, 0.9].
+        style (str): how the slabs are split, one of "flat", "raised".
+    """
+    h1 = CF.height * t
+    if style == "raised":
+        h1 = h1 * 0.5
+    h2 = CF.height - h1
+    bottom = CF.y_pos - CF.height / 2
+    return [make_part("bottom", CF.width, h1, CF.depth, CF.x_pos, bottom + h1 / 2, CF.z_pos),
+            make_part("top", CF.width, h2, CF.depth, CF.x_pos, bottom + h1 + h2 / 2, CF.z_pos)]
