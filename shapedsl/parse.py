@@ -245,6 +245,14 @@ def _syntax_error(exc: UnexpectedInput, filename: str, text: str) -> Diagnostic:
         mcol = len(src_line) - len(stripped) + 1
         return error("SD200", Span(filename, line, mcol, line, mcol + 5), "unsupported: match statement",
                      "use if/elif/else")
+    if tok.type in ("NAME", "DEC_NUMBER", "FLOAT_NUMBER") and col > 1 and (src_line[col - 2].isdigit() or src_line[col - 2] == "_"):
+        start = col - 1
+        while start > 0 and (src_line[start - 1].isalnum() or src_line[start - 1] in "_."):
+            start -= 1
+        if src_line[start].isdigit() or src_line[start] == ".":
+            word = src_line[start: col - 1 + len(str(tok))]
+            return error("SD101", Span(filename, line, start + 1, line, col + len(str(tok))),
+                         f"invalid number literal {word!r}")
     end = col + max(1, len(str(tok))) if tok.type != "_NEWLINE" else col + 1
     return error("SD101", Span(filename, line, col, line, end),
                  f"unexpected {_describe(tok)}", _expected_hint(exc.expected))

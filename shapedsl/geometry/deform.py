@@ -132,6 +132,10 @@ def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
     from shapedsl.geometry.io import load_parts
     trimesh = require("trimesh", "mesh deformation")
     src, dst = load_parts(from_program, seed), load_parts(to_program, seed)
+    if len(src) != len(dst):
+        raise PartCountMismatchError(
+            f"{from_program} and {to_program} have different part counts ({len(src)} vs {len(dst)}): "
+            "parts are matched by position, so the deformation needs the same number of parts in both")
     mesh_path, out_path = Path(mesh_path), Path(out_path)
     if not mesh_path.is_file():
         raise GeometryInputError(f"{mesh_path}: no such mesh file")

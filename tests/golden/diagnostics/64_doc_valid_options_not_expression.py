@@ -1,5 +1,5 @@
 # A Valid options entry that does not lower ('four' is no name in scope).
-# expect: SD405 11:9
+# expect: SD405 11:25
 from typing import List
 
 
