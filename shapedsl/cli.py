@@ -101,5 +101,35 @@ def run(file, function, frame, param, seed):
     click.echo(json.dumps({"parts": [p.to_json() for p in parts]}, indent=1))
 
 
+@main.command()
+@click.option("--seed", "seed_dir", required=True, type=click.Path(file_okay=False),
+              help="Seed directory (docs/seed-format.md).")
+@click.option("--out", "out_dir", default=None, type=click.Path(file_okay=False),
+              help="Output directory [default: out/<seed directory name>].")
+@click.option("--jobs", default=1, show_default=True, type=click.IntRange(1, 64),
+              help="Worker processes (one function per worker).")
+@click.option("--max-params", default=10_000, show_default=True, type=click.IntRange(1, 1_000_000),
+              help="Cap on the expanded parameter set per function.")
+@click.option("--gap", default=0.025, show_default=True, type=click.FloatRange(0, 10),
+              help="Minimum gap when merging proposed float values.")
+@click.option("--threshold", default=0.25, show_default=True, type=click.FloatRange(0, 10),
+              help="Largest corner distance of a valid match (unit-sphere frame).")
+@click.option("--reference", is_flag=True, help="Use the reference interpreter only (no numba).")
+@click.option("--force", is_flag=True, help="Recompute even if the inputs are unchanged.")
+@click.option("--json", "as_json", is_flag=True, help="Print the report summary as JSON on stdout.")
+def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, force, as_json):
+    """Validate proposed implementations against seed shapes (ShapeLib stage d)."""
+    from shapedsl.validate.runner import run_validate
+    report, reused = run_validate(seed_dir, out_dir, jobs=jobs, max_params=max_params, gap=gap,
+                                  threshold=threshold, fast=not reference, force=force)
+    from shapedsl.validate.report import table
+    if as_json:
+        click.echo(json.dumps(report["summary"], indent=2))
+    else:
+        click.echo(table(report))
+        out = out_dir or str(Path("out") / Path(seed_dir).resolve().name)
+        click.echo(("reused the results in " if reused else "wrote ") + f"{out}/ (report.json, library.py, programs/)")
+
+
 if __name__ == "__main__":  # pragma: no cover
     main()

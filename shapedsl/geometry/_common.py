@@ -7,7 +7,6 @@ prints its message and exits 1 without a traceback.
 from __future__ import annotations
 
 import importlib
-import math
 import os
 import tempfile
 from pathlib import Path
@@ -137,7 +136,3 @@ def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
             Path(tmp).unlink(missing_ok=True)
     return path
 
-
-def fmt_float(v: float) -> str:
-    """A compact, exact-enough decimal for messages and JSON."""
-    return "nan" if math.isnan(v) else f"{v:.6g}"

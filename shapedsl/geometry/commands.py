@@ -132,7 +132,8 @@ metrics_command = click.Command(
 deform_command = click.Command(
     "deform", callback=_deform, help=_deform.__doc__, params=[
         click.Argument(["mesh"], type=_SOURCE),
-        click.Option(["--from", "from_"], required=True, type=_SOURCE, help="Source execution (program or parts JSON)."),
+        click.Option(["--from", "from_"], required=True, type=_SOURCE,
+                     help="Source execution (program or parts JSON)."),
         click.Option(["--to"], required=True, type=_SOURCE, help="Target execution (same part count)."),
         click.Option(["-o", "--output"], required=True, type=click.Path(dir_okay=False), help="Output mesh."),
         click.Option(["--power"], type=click.FloatRange(min=0, min_open=True), default=2.0, show_default=True,

@@ -111,9 +111,11 @@ def _rgb_of(geom: Any) -> tuple[int, int, int]:
     try:
         base = getattr(getattr(visual, "material", None), "baseColorFactor", None)
         if base is not None:
-            return tuple(int(c) for c in np.asarray(base)[:3])  # type: ignore[return-value]
-        if getattr(visual, "kind", None) == "face":
-            return tuple(int(c) for c in visual.face_colors[0][:3])  # type: ignore[return-value]
+            b = np.asarray(base)
+            return int(b[0]), int(b[1]), int(b[2])
+        if visual is not None and getattr(visual, "kind", None) == "face":
+            c = visual.face_colors[0]
+            return int(c[0]), int(c[1]), int(c[2])
     except (AttributeError, IndexError, TypeError, ValueError):
         pass
     return (160, 160, 160)

@@ -35,11 +35,15 @@ def _rows(fmt: str, arr: np.ndarray) -> str:
     return "".join(fmt % tuple(r) for r in arr.tolist())
 
 
+def _rgb(rgb: Sequence[int]) -> tuple[int, int, int]:
+    return int(rgb[0]), int(rgb[1]), int(rgb[2])
+
+
 def model_xml(meshes: Sequence[tuple[str, np.ndarray, np.ndarray, tuple[int, int, int]]]) -> str:
     """The ``3dmodel.model`` document for ``(name, vertices, faces, rgb)`` meshes."""
     colours: dict[tuple[int, int, int], int] = {}
     for _, _, _, rgb in meshes:
-        colours.setdefault(tuple(int(c) for c in rgb), len(colours))
+        colours.setdefault(_rgb(rgb), len(colours))
     out = [f'<?xml version="1.0" encoding="UTF-8"?>\n<model unit="millimeter" xml:lang="en-US" xmlns="{NS}">\n',
            " <metadata name=\"Application\">shapedsl</metadata>\n <resources>\n",
            '  <basematerials id="1">\n']
@@ -48,7 +52,7 @@ def model_xml(meshes: Sequence[tuple[str, np.ndarray, np.ndarray, tuple[int, int
     out.append("  </basematerials>\n")
     for k, (name, verts, faces, rgb) in enumerate(meshes):
         oid = k + 2
-        pindex = colours[tuple(int(c) for c in rgb)]
+        pindex = colours[_rgb(rgb)]
         out.append(f'  <object id="{oid}" name={quoteattr(name)} type="model" pid="1" pindex="{pindex}">\n'
                    "   <mesh>\n    <vertices>\n")
         out.append(_rows('     <vertex x="%.9g" y="%.9g" z="%.9g"/>\n', np.asarray(verts, dtype=np.float64)))

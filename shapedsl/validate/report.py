@@ -1,0 +1,178 @@
+"""Validation outputs: ``report.json``, the validated ``library.py``, seed programs, the terminal
+table.  Every file is written atomically (temporary file in the same directory, then
+``os.replace``), so an interrupted run never leaves a half-written result behind."""
+from __future__ import annotations
+
+import hashlib
+import io
+import json
+import os
+import tempfile
+import tokenize
+from pathlib import Path
+from typing import Any
+
+from shapedsl import __version__
+from shapedsl.validate.pipeline import MAKE_PART_TOKENS, ValidationResult
+
+REPORT_VERSION = 1
+
+
+def write_atomic(path: Path, text: str) -> None:
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
+    try:
+        with os.fdopen(fd, "w", encoding="utf-8") as fh:
+            fh.write(text)
+        os.replace(tmp, path)
+    except BaseException:
+        if os.path.exists(tmp):
+            os.unlink(tmp)
+        raise
+
+
+def inputs_digest(seed_root: Path, options: Any) -> str:
+    """Hash of everything a validation run reads: reuse the result when it is unchanged."""
+    h = hashlib.sha256(f"shapedsl {__version__} report {REPORT_VERSION} {options!r}".encode())
+    for p in sorted(seed_root.rglob("*")):
+        if p.is_file() and p.suffix in (".py", ".json", ".md") and "__pycache__" not in p.parts:
+            h.update(str(p.relative_to(seed_root)).encode())
+            h.update(p.read_bytes())
+    return h.hexdigest()
+
+
+def _r(v: float | None, nd: int = 6):
+    return None if v is None else round(float(v), nd)
+
+
+def report_json(res: ValidationResult) -> dict:
+    functions = {}
+    for name, fr in res.functions.items():
+        impls = {}
+        for i in fr.impls:
+            impls[i.name] = {
+                "path": i.path, "compiled": i.compiled, "backend": i.backend, "note": i.reason,
+                "groups_valid": i.groups_valid, "shapes_valid": i.shapes_valid(fr.groups),
+                "best_errors": [_r(e) for e in i.best_errors], "error": _r(i.error),
+                "seconds": _r(i.seconds, 3),
+            }
+        functions[name] = {"validated": fr.validated, "chosen": fr.chosen, "groups": len(fr.groups),
+                           "parameter_sets": fr.n_paramsets, "implementations": impls}
+    shapes = {}
+    for sid, prog in res.programs.items():
+        shapes[sid] = {"objective": _r(prog.objective, 4), "valid_fn_apps": len(prog.calls),
+                       "uncovered_parts": len(prog.leftovers),
+                       "functions": [c[0] for c in prog.calls]}
+    n = max(1, len(shapes))
+    summary = {
+        "obj": _r(sum(s["objective"] for s in shapes.values()) / n, 4),
+        "valid_fn_apps_per_shape": _r(sum(s["valid_fn_apps"] for s in shapes.values()) / n, 4),
+        "uncovered_parts_per_shape": _r(sum(s["uncovered_parts"] for s in shapes.values()) / n, 4),
+        "functions_validated": sum(f["validated"] for f in functions.values()),
+        "functions": len(functions),
+        "triplets": len(res.extraction.triplets),
+        "triplets_dropped": len(res.extraction.dropped),
+        "seconds": _r(res.seconds, 3),
+    }
+    return {"shapedsl_validate": REPORT_VERSION, "seed": str(res.seed.root),
+            "options": {k: getattr(res.options, k) for k in res.options.__dataclass_fields__},
+            "functions": functions, "shapes": shapes, "summary": summary,
+            "notes": res.extraction.notes[:200],
+            "dropped": [{"function": t.function, "shape": t.shape_id, "group": list(t.group),
+                         "file": t.source, "line": t.line, "why": why} for t, why in res.extraction.dropped[:500]]}
+
+
+def table(report: dict) -> str:
+    rows = [("function", "validated", "chosen", "groups", "params", "impl: valid groups/shapes, error, backend")]
+    for name, f in report["functions"].items():
+        cells = []
+        for k, i in f["implementations"].items():
+            if not i["compiled"]:
+                cells.append(f"{k}: does not compile")
+            else:
+                err = "-" if i["error"] is None else f"{i['error']:.3f}"
+                cells.append(f"{k}: {i['groups_valid']}/{i['shapes_valid']} {err} {i['backend'] or '-'}")
+        rows.append((name, "yes" if f["validated"] else "no", f["chosen"] or "-", str(f["groups"]),
+                     str(f["parameter_sets"]), "; ".join(cells)))
+    widths = [max(len(r[c]) for r in rows) for c in range(5)]
+    lines = ["  ".join(r[c].ljust(widths[c]) for c in range(5)) + "  " + r[5] for r in rows]
+    lines.insert(1, "-" * min(120, len(lines[0])))
+    s = report["summary"]
+    lines.append("")
+    lines.append(f"{s['functions_validated']}/{s['functions']} functions validated; per shape: objective "
+                 f"{s['obj']}, {s['valid_fn_apps_per_shape']} function applications, "
+                 f"{s['uncovered_parts_per_shape']} uncovered parts; {s['triplets']} triplets "
+                 f"({s['triplets_dropped']} dropped); {s['seconds']} s")
+    return "\n".join(lines)
+
+
+# ----------------------------------------------------------------- the validated library
+_HEADER = '"""Validated library written by `shapedsl validate` from {seed}.\n\nEach function is the implementation proposal that reproduced the most seed groups.\n"""\nfrom typing import List\nimport math\nimport random\n'
+
+
+def _rename(source: str, mapping: dict[str, str]) -> str:
+    """Rename identifiers token by token (never inside strings or comments)."""
+    out = []
+    for tok in tokenize.generate_tokens(io.StringIO(source).readline):
+        if tok.type == tokenize.NAME and tok.string in mapping:
+            tok = tok._replace(string=mapping[tok.string])
+        out.append(tok)
+    return tokenize.untokenize(out)
+
+
+def library_source(res: ValidationResult) -> str:
+    from shapedsl.library import compile_library, read_file
+    chunks = [_HEADER.format(seed=res.seed.root)]
+    for name, fr in res.functions.items():
+        if not fr.validated or fr.chosen is None:
+            continue
+        impl = fr.impl(fr.chosen)
+        src = read_file(impl.path).decode("utf-8")
+        lib = compile_library(src, impl.path)
+        # helpers and constants get a per-function prefix so proposals cannot collide
+        others = [n for n in list(lib.functions) + [c.targets[0].id for c in lib.module.constants
+                                                     if hasattr(c.targets[0], "id")] if n != name]
+        mapping = {n: f"_{name}__{n.lstrip('_')}" for n in others}
+        body = _rename(src, mapping)
+        kept = [line for line in body.splitlines()
+                if not line.startswith(("from typing import", "import math", "import random"))]
+        chunks.append(f"\n# --- {name}: implementation {fr.chosen} ({Path(impl.path).name})\n" + "\n".join(kept).strip() + "\n")
+    return "\n".join(chunks)
+
+
+def program_source(res: ValidationResult, shape_id: str) -> str:
+    prog = res.programs[shape_id]
+    shape = res.seed.shapes[shape_id]
+    lines = ['"""Seed program for {} written by `shapedsl validate` (objective {:.3f})."""'.format(shape_id, prog.objective),
+             "from library import *", "", "", "def program() -> List[Part]:", "    parts = []"]
+    for fname, params, group, frame, err in prog.calls:
+        args = ", ".join(f"{k}={_lit(v)}" for k, v in params.items())
+        cf = ", ".join(_lit(round(v, 6)) for v in frame)
+        lines.append(f"    # parts {list(group)}, corner error {err:.4f}")
+        lines.append(f"    parts += {fname}(CoordFrame({cf}){', ' + args if args else ''})")
+    for i in prog.leftovers:
+        p = shape.parts[i]
+        vals = ", ".join(_lit(round(v, 6)) for v in p.as_tuple())
+        lines.append(f"    parts.append(make_part({p.name!r}, {vals}))")
+    lines.append("    return parts")
+    return "\n".join(lines) + "\n"
+
+
+def _lit(v) -> str:
+    if isinstance(v, float):          # numpy floats too: print the plain value
+        return repr(round(float(v), 6))
+    return repr(v)
+
+
+def write_outputs(res: ValidationResult, out: Path, digest: str) -> dict:
+    rep = report_json(res)
+    rep["inputs_digest"] = digest
+    write_atomic(out / "library.py", library_source(res))
+    for sid in res.programs:
+        write_atomic(out / "programs" / f"{sid}.py", program_source(res, sid))
+    write_atomic(out / "report.json", json.dumps(rep, indent=1) + "\n")
+    return rep
+
+
+__all__ = ["MAKE_PART_TOKENS", "inputs_digest", "library_source", "program_source", "report_json",
+           "table", "write_atomic", "write_outputs"]
