@@ -1,0 +1,14 @@
+from library import *
+
+
+def program() -> List[Part]:
+    # chair_39646: office chair on a disc foot with a gas-lift column; arms, back and the
+    # back connector do not follow a library pattern and are written as boxes
+    base_cf = CoordFrame(0.592, 0.575, 0.594, 0.002, -0.497, 0.009)
+    base = pedestal_base(base_cf, base_style="disc", column_width=0.25, leg_height=0.1,
+                         has_mount_plate=False)
+    cushion = make_part("seat_surface", 0.92, 0.14, 0.919, 0.0, -0.148, 0.005)
+    back = make_part("back_surface", 0.848, 0.727, 0.09, 0.003, 0.421, -0.404)
+    connector = make_part("back_connector", 0.113, 0.215, 0.102, 0.006, 0.028, -0.414)
+    arms = [make_part("arm", 0.115, 0.086, 0.787, -0.412, 0.151, -0.067), make_part("arm", 0.097, 0.181, 0.112, -0.407, 0.019, 0.048), make_part("arm", 0.099, 0.068, 0.782, 0.419, 0.149, -0.068), make_part("arm", 0.091, 0.204, 0.086, 0.423, 0.014, 0.038)]
+    return base + [cushion, back, connector] + arms
