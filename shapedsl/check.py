@@ -120,6 +120,8 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
     for name, info in lib.functions.items():
         fr = FunctionReport(name, info.kind)
         report.functions.append(fr)
+        if info.kind == "program" and not info.signature.params:
+            report.diagnostics.extend(_run_program(lib, info, fr))
         if info.kind == "library":
             report.diagnostics.extend(_doc_checks(info, lib.source))
             if info.is_stub:
@@ -128,6 +130,24 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
             if not any(d.is_error and d.code in ("SD405",) and d.span.file == filename for d in report.diagnostics):
                 report.diagnostics.extend(_Prober(lib, info, fr, probes, seed).run())
     return report
+
+
+def _run_program(lib: Library, info: FunctionInfo, fr: FunctionReport) -> list[Diagnostic]:
+    """A shape program takes no arguments: run it once and report what goes wrong."""
+    from shapedsl.library import validate_parts
+    fr.probes_run = 1
+    try:
+        validate_parts(lib.call_raw("program"), "program()", info.span)
+        return []
+    except UserCodeError as exc:
+        fr.probes_failed = 1
+        return [error("SD506", exc.span or info.span, f"program() raised {exc.error_type}: {exc.user_message}")]
+    except ResourceLimitError as exc:
+        fr.probes_failed = 1
+        return [error("SD509", info.span, f"program() hit the {exc.resource} limit")]
+    except InvalidOutputError as exc:
+        fr.probes_failed = 1
+        return [error("SD505" if "size" in str(exc) or "finite" in str(exc) else "SD510", info.span, str(exc))]
 
 
 # ----------------------------------------------------------------- doc-string schema

@@ -7,6 +7,7 @@ and code generators read ``OpSpec.template``.  An operator's meaning is never wr
 from __future__ import annotations
 
 import operator
+import re
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any, Callable
@@ -132,6 +133,8 @@ def _precheck(op: Op, a, b, limits: Limits) -> None:
             if total > cap:
                 raise LimitExceeded("string_length" if isinstance(seq, str) else "list_length",
                                     f"repetition would make {total} elements (limit {cap})")
+    elif op is Op.MOD and type(a) is str:
+        _check_printf(a, b, limits)
     elif op is Op.ADD:
         la, lb = _seq_len(a), (len(b) if isinstance(b, (str, list, tuple, range, dict)) else None)
         if la is not None and lb is not None:
@@ -139,6 +142,19 @@ def _precheck(op: Op, a, b, limits: Limits) -> None:
             if la + lb > cap:
                 raise LimitExceeded("string_length" if isinstance(a, str) else "list_length",
                                     f"concatenation would make {la + lb} elements (limit {cap})")
+
+
+_PRINTF = re.compile(r"%[-+ #0]*(\*|\d+)?(?:\.(\*|\d+))?")
+
+
+def _check_printf(fmt: str, args, limits: Limits) -> None:
+    """`"%9999999d" % x` would build a huge string before any size check: refuse it first."""
+    for m in _PRINTF.finditer(fmt):
+        for width in m.groups():
+            if width == "*":
+                raise TypeError("shapedsl: computed widths (*) in %-formatting are not supported")
+            if width is not None and (len(width) > 7 or int(width) > limits.string_length):
+                raise LimitExceeded("string_length", f"%-format field width {width} is too large")
 
 
 def apply(op: Op, args: tuple, limits: Limits, inplace: bool = False):

@@ -124,12 +124,15 @@ def node_names(parts: Sequence[Part]) -> list[str]:
     taken: set[str] = set()
     base = [p.name if p.name else f"part_{i}" for i, p in enumerate(parts)]
     wanted = set(base)
+    next_suffix: dict[str, int] = {}
     out = []
     for name in base:
-        candidate, k = name, 0
+        k = next_suffix.get(name, 0)
+        candidate = name if k == 0 else f"{name}.{k}"
         while candidate in taken or (k and candidate in wanted):
             k += 1
             candidate = f"{name}.{k}"
+        next_suffix[name] = k + 1
         taken.add(candidate)
         out.append(candidate)
     return out
