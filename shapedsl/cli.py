@@ -106,8 +106,8 @@ def run(file, function, frame, param, seed):
               help="Seed directory (docs/seed-format.md).")
 @click.option("--out", "out_dir", default=None, type=click.Path(file_okay=False),
               help="Output directory [default: out/<seed directory name>].")
-@click.option("--jobs", default=1, show_default=True, type=click.IntRange(1, 64),
-              help="Worker processes (one function per worker).")
+@click.option("--jobs", default=None, type=click.IntRange(1, 64),
+              help="Worker processes, one function at a time each [default: the number of CPUs].")
 @click.option("--max-params", default=10_000, show_default=True, type=click.IntRange(1, 1_000_000),
               help="Cap on the expanded parameter set per function.")
 @click.option("--gap", default=0.025, show_default=True, type=click.FloatRange(0, 10),
@@ -129,6 +129,15 @@ def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, for
         click.echo(table(report))
         out = out_dir or str(Path("out") / Path(seed_dir).resolve().name)
         click.echo(("reused the results in " if reused else "wrote ") + f"{out}/ (report.json, library.py, programs/)")
+
+
+from shapedsl.geometry.commands import COMMANDS as _GEOMETRY_COMMANDS  # noqa: E402
+
+from shapedsl.seeds.commands import import_group as _import_group  # noqa: E402
+
+for _command in _GEOMETRY_COMMANDS:
+    main.add_command(_command)
+main.add_command(_import_group)
 
 
 if __name__ == "__main__":  # pragma: no cover

@@ -387,3 +387,42 @@ def seq_reversed(lst):
     for k in range(len(lst) - 1, -1, -1):
         out.append(lst[k])
     return out
+
+
+# ----------------------------------------------------------------- batch plumbing (shared)
+@njit(cache=True)
+def batch_buffers(e, step_limit, part_limit):
+    offsets = np.zeros(e + 1, dtype=np.int64)
+    ok = np.zeros(e, dtype=np.bool_)
+    buf = np.empty((max(16, e * 8), 6))
+    out = np.empty((part_limit, 6))
+    st = np.zeros(4, dtype=np.int64)
+    st[2] = step_limit
+    st[3] = part_limit
+    return offsets, ok, buf, out, st
+
+
+@njit(cache=True)
+def batch_store(idx, m, out, buf, pos, offsets, ok):
+    """Validate execution idx's m parts (m < 0: it failed) and append them to buf."""
+    good = m >= 0
+    if good:
+        for j in range(m):
+            for c in range(6):
+                if not math.isfinite(out[j, c]):
+                    good = False
+            if out[j, 0] <= 0.0 or out[j, 1] <= 0.0 or out[j, 2] <= 0.0:
+                good = False
+    if good:
+        if pos + m > buf.shape[0]:
+            cap = buf.shape[0]
+            while pos + m > cap:
+                cap *= 2
+            nb = np.empty((cap, 6))
+            nb[:pos] = buf[:pos]
+            buf = nb
+        buf[pos:pos + m] = out[:m]
+        pos += m
+    ok[idx] = good
+    offsets[idx + 1] = pos
+    return buf, pos

@@ -36,58 +36,39 @@ from shapedsl.backends.nbrt import *
 
 _BATCH = """
 @njit(cache=True)
-def run1(cf, {params}st):
+def run1(cf, {params}st, out):
     try:
         res = {entry}(cf, {params}st)
         check_steps(st)
-        return True, res
     except Exception:
-        return False, List.empty_list(PART_T)
+        return -1
+    n = len(res)
+    if n > out.shape[0]:
+        return -1
+    for j in range(n):
+        p = res[j]
+        out[j, 0] = p[0]
+        out[j, 1] = p[1]
+        out[j, 2] = p[2]
+        out[j, 3] = p[3]
+        out[j, 4] = p[4]
+        out[j, 5] = p[5]
+    return n
 
 
 @njit(cache=True)
 def batch(frames, pf, pi, step_limit, part_limit):
     g_n = frames.shape[0]
     n = max(pf.shape[0], pi.shape[0])
-    e = g_n * n
-    offsets = np.zeros(e + 1, dtype=np.int64)
-    ok = np.zeros(e, dtype=np.bool_)
-    cap = max(16, e * 8)
-    buf = np.empty((cap, 6))
+    offsets, ok, buf, out, st = batch_buffers(g_n * n, step_limit, part_limit)
     pos = 0
-    st = np.zeros(4, dtype=np.int64)
-    st[2] = step_limit
-    st[3] = part_limit
     for g in range(g_n):
         cf = (frames[g, 0], frames[g, 1], frames[g, 2], frames[g, 3], frames[g, 4], frames[g, 5])
         for k in range(n):
-            idx = g * n + k
             st[0] = 0
             st[1] = 0
-            good, res = run1(cf, {args}st)
-            m = len(res)
-            if good:
-                for j in range(m):
-                    p = res[j]
-                    for c in range(6):
-                        if not math.isfinite(p[c]):
-                            good = False
-                    if p[0] <= 0.0 or p[1] <= 0.0 or p[2] <= 0.0:
-                        good = False
-            if good:
-                if pos + m > cap:
-                    while pos + m > cap:
-                        cap *= 2
-                    nb = np.empty((cap, 6))
-                    nb[:pos] = buf[:pos]
-                    buf = nb
-                for j in range(m):
-                    p = res[j]
-                    for c in range(6):
-                        buf[pos, c] = p[c]
-                    pos += 1
-            ok[idx] = good
-            offsets[idx + 1] = pos
+            m = run1(cf, {args}st, out)
+            buf, pos = batch_store(g * n + k, m, out, buf, pos, offsets, ok)
     return buf[:pos].copy(), offsets, ok
 """
 
@@ -187,8 +168,17 @@ def generate_source(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEF
     return src, dict(mod.enum)
 
 
-def compile_batch(lib, name: str, paramsets: list[dict], limits: Limits = DEFAULT_LIMITS) -> BatchExecutor:
-    """Generate, cache, import and return the batch executor (raises Unsupported)."""
+class NotWorthCompiling(Unsupported):
+    """The workload is smaller than what compiling it would cost (and nothing is cached)."""
+
+
+def compile_batch(lib, name: str, paramsets: list[dict], limits: Limits = DEFAULT_LIMITS,
+                  min_executions: int = 0, executions: int = 0) -> BatchExecutor:
+    """Generate, cache, import and return the batch executor (raises Unsupported).
+
+    With ``min_executions``, a module that is not in the on-disk cache yet is only compiled
+    when ``executions`` reaches it: below that the reference interpreter finishes sooner.
+    """
     info = lib.functions[name]
     kinds = param_kinds(info, paramsets)
     strings = tuple(sorted({v for ps in paramsets for v in ps.values() if isinstance(v, str)}
@@ -196,6 +186,8 @@ def compile_batch(lib, name: str, paramsets: list[dict], limits: Limits = DEFAUL
     src, enum = generate_source(lib, name, kinds, limits, strings)
     digest = hashlib.sha256((CODEGEN_VERSION + src).encode()).hexdigest()[:24]
     path = cache_dir() / f"sd_{digest}.py"
+    if not path.exists() and executions < min_executions:
+        raise NotWorthCompiling(f"{executions} executions: the interpreter is faster than compiling")
     if not path.exists():
         fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
         with os.fdopen(fd, "w") as fh:

@@ -3,8 +3,8 @@
 library, because trimesh's own 3MF export needs networkx and lxml.
 
 A 3MF file is a zip (OPC package) of ``[Content_Types].xml``, ``_rels/.rels`` and the model
-``3D/3dmodel.model``; units are set to millimetres only by convention of the reader, so the
-model declares ``unit="millimeter"`` and stores coordinates as given.
+``3D/3dmodel.model``.  The model declares ``unit="millimeter"`` (the 3MF default) and stores
+coordinates unscaled, as given.
 """
 from __future__ import annotations
 

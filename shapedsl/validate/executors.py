@@ -51,6 +51,11 @@ def run_reference(lib: Library, name: str, frames: np.ndarray, paramsets: list[d
                     np.array(ok, dtype=bool), "reference")
 
 
+# Compiling one implementation costs about 1-2 s the first time (then it loads from the
+# on-disk cache in milliseconds); the interpreter runs 3,000-10,000 executions a second.
+FAST_MIN_EXECUTIONS = 4000
+
+
 def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
              limits: Limits = DEFAULT_LIMITS) -> Executed:
     """The numba path, falling back to the reference path (with the reason) when needed."""
@@ -62,7 +67,8 @@ def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
         ex.reason = f"numba is not installed ({exc}); pip install 'shapedsl[fast]'"
         return ex
     try:
-        batch = compile_batch(lib, name, paramsets, limits)
+        batch = compile_batch(lib, name, paramsets, limits, min_executions=FAST_MIN_EXECUTIONS,
+                              executions=len(frames) * len(paramsets))
     except Unsupported as exc:
         ex = run_reference(lib, name, frames, paramsets, limits)
         ex.reason = str(exc)

@@ -164,12 +164,33 @@ def _lit(v) -> str:
     return repr(v)
 
 
-def write_outputs(res: ValidationResult, out: Path, digest: str) -> dict:
+def write_pictures(res: ValidationResult, out: Path) -> list[str]:
+    """One PNG per seed shape: its parts beside its seed program's parts, by function."""
+    from shapedsl.diagnostics import ShapeDSLError
+    from shapedsl.library import load_program
+    try:
+        from shapedsl.geometry.render import render
+    except ImportError as exc:      # the geometry extra is not installed
+        return [f"no pictures: {exc}"]
+    notes = []
+    for sid in res.programs:
+        try:
+            parts = load_program(out / "programs" / f"{sid}.py").execute()
+            render(list(res.seed.shapes[sid].parts), out / "pictures" / f"{sid}.png", by="function",
+                   compare=parts, titles=(f"seed {sid}", "seed program"), size=320)
+        except (ShapeDSLError, ImportError) as exc:
+            notes.append(f"no picture for {sid}: {exc}")
+    return notes
+
+
+def write_outputs(res: ValidationResult, out: Path, digest: str, pictures: bool = True) -> dict:
     rep = report_json(res)
     rep["inputs_digest"] = digest
     write_atomic(out / "library.py", library_source(res))
     for sid in res.programs:
         write_atomic(out / "programs" / f"{sid}.py", program_source(res, sid))
+    if pictures:
+        rep["notes"] += write_pictures(res, out)
     write_atomic(out / "report.json", json.dumps(rep, indent=1) + "\n")
     return rep
 

@@ -3,6 +3,7 @@ progress on stderr, atomic outputs."""
 from __future__ import annotations
 
 import json
+import os
 import sys
 from concurrent.futures import ProcessPoolExecutor
 from pathlib import Path
@@ -25,7 +26,7 @@ def _one(args):
     return name, validate_function(interface, name, seed, triplets, options)
 
 
-def run_validate(seed_dir: str, out_dir: Optional[str] = None, jobs: int = 1, progress: bool = True,
+def run_validate(seed_dir: str, out_dir: Optional[str] = None, jobs: Optional[int] = 1, progress: bool = True,
                  force: bool = False, **opts) -> tuple[dict, bool]:
     """Validate ``seed_dir`` into ``out_dir``; returns (report, reused)."""
     import time
@@ -33,6 +34,8 @@ def run_validate(seed_dir: str, out_dir: Optional[str] = None, jobs: int = 1, pr
     seed_root = Path(seed_dir)
     out = Path(out_dir) if out_dir else Path("out") / seed_root.resolve().name
     options = Options(**opts)
+    if jobs is None:
+        jobs = os.cpu_count() or 1
     seed = load_seed_dir(seed_root)
     digest = inputs_digest(seed_root, options)
     previous = out / "report.json"
