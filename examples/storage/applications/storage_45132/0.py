@@ -1,0 +1,8 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Block cabinet on a four-board plinth.
+    plinth_parts = plinth(group_parts(parts_in_shape, [1, 2, 3, 4]), panels="front_back", thickness=0.02, front_setback=0.0)
+    frame_panel = make_part("frame_panel", 0.976, 1.221, 1.037, 0.0, 0.092, 0.0)
+    return plinth_parts + [frame_panel]

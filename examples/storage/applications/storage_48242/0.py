@@ -1,0 +1,9 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Chest on a recessed plinth.
+    plinth_cf = group_parts(parts_in_shape, [1, 2, 3, 4])
+    plinth_parts = plinth(plinth_cf, panels="front_back", thickness=0.08, front_setback=0.15)
+    frame_panel = make_part("frame_panel", 1.292, 1.102, 0.889, 0.0, 0.069, 0.0)
+    return plinth_parts + [frame_panel]

@@ -1,0 +1,9 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Four legs with aprons.
+    base_cf = group_parts(parts_in_shape, [1, 2, 3, 4, 5, 6])
+    base = four_leg_base_with_aprons(base_cf, leg_width=0.03, leg_depth=0.05, apron_height=0.1, stretcher_style="none")
+    top = make_part("top_surface", 1.407, 0.079, 1.289, 0.0, 0.254, -0.003)
+    return base + [top]

@@ -1,0 +1,8 @@
+from interface import *
+
+
+def program(parts_in_shape: List[Part]) -> List[Part]:
+    # Trestles with feet, one upright each and a stretcher.
+    trestles = trestle_base(group_parts(parts_in_shape, [1, 2, 3, 4]), foot_height=0.05, upright_width=0.05, upright_depth=0.15, upright_style="single", has_top_bearers=False, has_stretcher=True)
+    top = make_part("top_surface", 1.64, 0.075, 0.849, 0.0, 0.346, 0.0)
+    return trestles + [top]
