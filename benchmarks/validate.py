@@ -3,9 +3,11 @@ reference path (interpreter + scipy assignment), on the same inputs, in the same
 
     python benchmarks/validate.py [--seed examples/chair] [--max-params 10000] [--gap 0.005]
 
-It prints the work done, a cold fast run (fresh numba caches, new process, imports and
-compilation included), a warm fast run, the reference run, and ends with the line
-``speedup N.Nx (reference A s, fast B s)`` comparing the warm fast run with the reference.
+It prints the work done; `shapedsl validate` end to end, cold (fresh numba caches: imports,
+code generation and compilation included) and warm, with its default policy (an executor is
+compiled only when its workload outweighs compiling it); the in-process fast run with every
+supported implementation compiled (warm) and the reference run on the same inputs; and ends
+with the line ``speedup N.Nx (reference A s, fast B s)`` comparing those two.
 """
 from __future__ import annotations
 
@@ -20,10 +22,10 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 
 
-def run(seed: str, max_params: int, gap: float, fast: bool):
+def run(seed: str, max_params: int, gap: float, fast: bool, compile_threshold: int = 0):
     from shapedsl.validate.pipeline import Options, validate
     start = time.perf_counter()
-    res = validate(seed, Options(max_params=max_params, gap=gap, fast=fast))
+    res = validate(seed, Options(max_params=max_params, gap=gap, fast=fast, compile_threshold=compile_threshold))
     return time.perf_counter() - start, res
 
 
@@ -38,27 +40,29 @@ def main() -> None:
     ap.add_argument("--seed", default=str(ROOT / "examples" / "chair"))
     ap.add_argument("--max-params", type=int, default=10_000)
     ap.add_argument("--gap", type=float, default=0.005, help="smaller than the default 0.025: more parameter sets")
-    ap.add_argument("--cold-only", action="store_true", help=argparse.SUPPRESS)
     args = ap.parse_args()
-    if args.cold_only:
-        t, res = run(args.seed, args.max_params, args.gap, True)
-        print(f"{t:.3f}")
-        return
 
+    shapedsl_cli = str(Path(sys.executable).with_name("shapedsl"))
+    cmd = [shapedsl_cli, "validate", "--seed", args.seed, "--max-params", str(args.max_params),
+           "--gap", str(args.gap), "--force"]
     with tempfile.TemporaryDirectory() as cache:
         env = dict(os.environ, SHAPEDSL_CACHE=cache, NUMBA_CACHE_DIR=os.path.join(cache, "numba-rt"))
-        start = time.perf_counter()
-        subprocess.run([sys.executable, __file__, "--cold-only", "--seed", args.seed, "--max-params",
-                        str(args.max_params), "--gap", str(args.gap)], check=True, env=env,
-                       stdout=subprocess.DEVNULL)
-        cold = time.perf_counter() - start
+        timings = []
+        for _ in range(2):      # cold (empty caches), then warm: `shapedsl validate` end to end
+            start = time.perf_counter()
+            subprocess.run(cmd + ["--out", os.path.join(cache, "out")], check=True, env=env,
+                           stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+            timings.append(time.perf_counter() - start)
+    cold, warm_cli = timings
     run(args.seed, args.max_params, args.gap, True)            # compile (or load from cache)
     fast_s, fast = run(args.seed, args.max_params, args.gap, True)
     execs, n_fast = work(fast)
     n_impls = sum(len(f.impls) for f in fast.functions.values())
     print(f"seed {args.seed}: {len(fast.functions)} functions, {n_impls} implementations "
           f"({n_fast} on the fast path), {execs} executions + matchings")
-    print(f"fast path: cold {cold:.1f} s (new process, empty caches), warm {fast_s:.2f} s")
+    print(f"`shapedsl validate` end to end ({os.cpu_count()} CPUs): cold {cold:.1f} s (empty caches), "
+          f"warm {warm_cli:.1f} s")
+    print(f"fast path in process, every supported implementation compiled (warm): {fast_s:.2f} s")
     ref_s, ref = run(args.seed, args.max_params, args.gap, False)
     same = all(a.best_errors == b.best_errors or all(
         (x is None and y is None) or (x is not None and y is not None and abs(x - y) < 1e-12)

@@ -90,6 +90,8 @@ def _sum(rt, args, kwargs):
             raise TypeError("sum() can't sum strings [use ''.join(seq) instead]")
     total = start
     for item in iterate(rt, args[0]):
+        if isinstance(total, (list, tuple)):
+            rt.charge(len(total))      # list concatenation copies: O(n) each time
         total = total + item
         if type(total) is int:
             check_int(total, rt.limits)
@@ -125,8 +127,11 @@ def _bool(rt, args, kwargs):
 
 def _str(rt, args, kwargs):
     _only(kwargs, (), "str")
-    if args and isinstance(args[0], (list, tuple, dict)):
-        rt.charge(len(args[0]))
+    if args:
+        rt.deep_check(args[0])
+        if not isinstance(args[0], (int, float, bool, str, list, tuple, dict, type(None), Part, CoordFrame)):
+            # iterators (zip, enumerate, generators) would show memory addresses: not deterministic
+            return f"<{type(args[0]).__name__} object>"
     return check_size(str(*args), rt.limits)
 
 
@@ -151,7 +156,15 @@ def _range(rt, args, kwargs):
 
 def _enumerate(rt, args, kwargs):
     _only(kwargs, ("start",), "enumerate")
+    start = kwargs.get("start", args[1] if len(args) > 1 else 0)
+    if type(start) is int and start != 0:
+        return _checked_enumerate(rt, enumerate(*args, **kwargs))
     return enumerate(*args, **kwargs)
+
+
+def _checked_enumerate(rt, it):
+    for i, v in it:
+        yield check_int(i, rt.limits), v
 
 
 def _zip(rt, args, kwargs):

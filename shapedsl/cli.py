@@ -115,13 +115,16 @@ def run(file, function, frame, param, seed):
 @click.option("--threshold", default=0.25, show_default=True, type=click.FloatRange(0, 10),
               help="Largest corner distance of a valid match (unit-sphere frame).")
 @click.option("--reference", is_flag=True, help="Use the reference interpreter only (no numba).")
+@click.option("--compile-all", is_flag=True,
+              help="Compile every supported implementation, even when interpreting a small workload is quicker.")
 @click.option("--force", is_flag=True, help="Recompute even if the inputs are unchanged.")
 @click.option("--json", "as_json", is_flag=True, help="Print the report summary as JSON on stdout.")
-def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, force, as_json):
+def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, compile_all, force, as_json):
     """Validate proposed implementations against seed shapes (ShapeLib stage d)."""
     from shapedsl.validate.runner import run_validate
     report, reused = run_validate(seed_dir, out_dir, jobs=jobs, max_params=max_params, gap=gap,
-                                  threshold=threshold, fast=not reference, force=force)
+                                  threshold=threshold, fast=not reference, force=force,
+                                  **({"compile_threshold": 0} if compile_all else {}))
     from shapedsl.validate.report import table
     if as_json:
         click.echo(json.dumps(report["summary"], indent=2))

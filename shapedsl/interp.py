@@ -22,6 +22,7 @@ from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.ops import LimitExceeded, Op, apply, check_size
 from shapedsl.values import ATTRIBUTES, CoordFrame, Part
 
+_CONTAINERS = (list, tuple, dict)
 _PY_ERRORS = (ArithmeticError, ValueError, TypeError, LookupError, AttributeError, AssertionError,
               NameError, RuntimeError)
 _BREAK, _CONTINUE, _RETURN = object(), object(), object()
@@ -301,6 +302,8 @@ class Interpreter:
 
     def s_Raise(self, st: ir.Raise):
         args = [self.eval(a) for a in st.args]
+        for a in args:
+            self.deep_check(a)
         try:
             message = str(getattr(_py, st.exc_class)(*args))
         except _PY_ERRORS as exc:
@@ -356,6 +359,7 @@ class Interpreter:
             raise _pyerr(exc, span) from None
 
     def _str(self, value, span: Span) -> str:
+        self.deep_check(value)
         try:
             return check_size(str(value), self.limits)
         except _PY_ERRORS as exc:
@@ -386,12 +390,41 @@ class Interpreter:
         return B.FUNCTIONS[node.id]
 
     def e_BinOp(self, node: ir.BinOp):
-        a = self.eval(node.left)
-        b = self.eval(node.right)
-        try:
-            return apply(node.op, (a, b), self.limits)
-        except _PY_ERRORS as exc:
-            raise _pyerr(exc, node.span) from None
+        # a + b + c + ... is a left-deep chain: walk its spine iteratively (same order as
+        # CPython: the leftmost operand first, then each right operand), so long sums
+        # never exhaust the Python stack
+        spine = []
+        while type(node) is ir.BinOp:
+            spine.append(node)
+            node = node.left
+        acc = self.eval(node)
+        for n in reversed(spine):
+            b = self.eval(n.right)
+            if type(acc) in _CONTAINERS or type(b) in _CONTAINERS:
+                self.deep_check(acc)
+                self.deep_check(b)
+            try:
+                acc = apply(n.op, (acc, b), self.limits)
+            except _PY_ERRORS as exc:
+                raise _pyerr(exc, n.span) from None
+        return acc
+
+    def deep_check(self, value) -> None:
+        """Walk a value's nested containers (iteratively, charging a step per item) before
+        CPython's C code walks them: aliased structures like [[[0]*1000]*1000]*1000 would
+        otherwise make str(), == or hashing run for hours, and deep nesting crash the C stack."""
+        if type(value) not in _CONTAINERS:
+            return
+        stack = [(value, 1)]
+        while stack:
+            v, depth = stack.pop()
+            if depth > self.limits.value_depth:
+                raise LimitExceeded("value_depth", f"values nested more than {self.limits.value_depth} deep")
+            items = v.values() if type(v) is dict else v
+            self.charge(len(v) + (len(v) if type(v) is dict else 0))
+            for item in (list(v.keys()) + list(items)) if type(v) is dict else items:
+                if type(item) in _CONTAINERS:
+                    stack.append((item, depth + 1))
 
     def e_UnaryOp(self, node: ir.UnaryOp):
         v = self.eval(node.operand)
@@ -407,6 +440,9 @@ class Interpreter:
         result = True
         for op, comp in zip(node.ops, node.comparators):
             right = self.eval(comp)
+            if type(left) in _CONTAINERS or type(right) in _CONTAINERS:
+                self.deep_check(left)
+                self.deep_check(right)
             try:
                 result = apply(op, (left, right), self.limits)
             except _PY_ERRORS as exc:
@@ -492,6 +528,7 @@ class Interpreter:
         for k, v in zip(node.keys, node.values):
             key = self.eval(k)
             value = self.eval(v)
+            self.deep_check(key)
             try:
                 out[key] = value
             except _PY_ERRORS as exc:
@@ -577,6 +614,7 @@ class Interpreter:
                 out.append(part)
                 continue
             value = self.eval(part.value)
+            self.deep_check(value)
             try:
                 if part.conversion == "r":
                     value = repr(value)

@@ -115,6 +115,22 @@ def copy_in(value):
     raise ShapeDSLError(f"argument of type {type(value).__name__} cannot be passed to a shapedsl function")
 
 
+def copy_out(value, where: str, depth: int = 0):
+    """What a run returns to its caller: plain data only, never a live iterator that would
+    run user code outside the sandbox when consumed."""
+    if isinstance(value, (int, float, str, bool, type(None), CoordFrame, Part, range)):
+        return value
+    if depth > 100:
+        raise InvalidOutputError(f"{where} returned values nested too deep")
+    if isinstance(value, list):
+        return [copy_out(v, where, depth + 1) for v in value]
+    if isinstance(value, tuple):
+        return tuple(copy_out(v, where, depth + 1) for v in value)
+    if isinstance(value, dict):
+        return {copy_out(k, where, depth + 1): copy_out(v, where, depth + 1) for k, v in value.items()}
+    raise InvalidOutputError(f"{where} returned a {type(value).__name__}, which cannot leave the sandbox")
+
+
 def to_frame(cf) -> CoordFrame:
     if isinstance(cf, CoordFrame):
         vals = cf.as_tuple()
@@ -130,10 +146,13 @@ def to_frame(cf) -> CoordFrame:
     return CoordFrame(*vals)
 
 
-def validate_parts(result, where: str, span: Span | None = None) -> list[Part]:
+def validate_parts(result, where: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
     """A function's output must be a list of finite, positive-size parts."""
     if not isinstance(result, list):
         raise InvalidOutputError(f"{where} returned {type(result).__name__}, not a list of parts", span)
+    if len(result) > limits.parts:
+        from shapedsl.diagnostics import ResourceLimitError
+        raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
     for i, p in enumerate(result):
         if not isinstance(p, Part):
             raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
@@ -258,7 +277,25 @@ class Library:
                                 + (f" (it has: {', '.join(self.functions)})" if self.functions else ""))
         fn = self.state.globals[name]
         interp = Interpreter(limits or self.limits, seed=seed)
-        return interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
+        saved = self._snapshot()
+        try:
+            result = interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
+        finally:
+            self._restore(saved)       # every call starts from the module as it was loaded
+        return copy_out(result, f"{name}()")
+
+    def _snapshot(self):
+        mutable = {k: copy_in(v) for k, v in self.state.globals.items() if isinstance(v, (list, dict))}
+        defaults = [(f, tuple(copy_in(d) for d in f.defaults)) for f in self.state.globals.values()
+                    if isinstance(f, UserFunction) and any(isinstance(d, (list, dict)) for d in f.defaults)]
+        return mutable, defaults
+
+    def _restore(self, saved) -> None:
+        mutable, defaults = saved
+        for k, v in mutable.items():
+            self.state.globals[k] = copy_in(v)
+        for f, d in defaults:
+            f.defaults = tuple(copy_in(x) for x in d)
 
     def call(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
              **kwargs) -> list[Part]:
@@ -274,7 +311,7 @@ class Library:
         if cf is not None:
             call_args.insert(0, to_frame(cf))
         result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
-        return validate_parts(result, f"{name}()", info.span)
+        return validate_parts(result, f"{name}()", info.span, limits or self.limits)
 
     def valid_options(self, name: str, **params) -> Optional[list[int]]:
         """Evaluate a function's documented Valid options for these parameter values."""
@@ -336,7 +373,10 @@ def compile_library(source: bytes | str, filename: str = "<library>", limits: Li
     built = build_module(source, filename, limits, tuple(Path(d) for d in search_dirs))
     if built.module is None or any(d.is_error for d in built.diagnostics):
         raise CompileError.from_diagnostics(built.diagnostics)
-    return Library(built, filename, limits)
+    lib = Library(built, filename, limits)
+    if any(d.is_error for d in lib.diagnostics):      # e.g. a Valid options entry that does not lower
+        raise CompileError.from_diagnostics(lib.diagnostics)
+    return lib
 
 
 def read_file(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> bytes:

@@ -26,6 +26,7 @@ class Limits:
     string_length: int = 100_000           # characters in one string
     int_bits: int = 64                     # integers stay in int64: -2**63 <= i < 2**63
     call_depth: int = 50                   # nested calls of user functions
+    value_depth: int = 100                 # nesting of lists, tuples and dicts inside each other
 
 
 DEFAULT_LIMITS = Limits()

@@ -8,6 +8,7 @@ re-implement Python's scoping rules, and folds constant arithmetic with the shar
 """
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from typing import Callable, Iterable, Optional
 
@@ -91,6 +92,7 @@ class Lowerer:
         self.loop_depth = 0
         self.prelude = False          # lowering stdlib/prelude.py itself
         self._negating = False
+        self._attribute_base = False   # lowering the `m` of `m.attr` (a module may stand there)
         self.current_fn: str = ""
         self.imports: list[tuple[str, str, Optional[str]]] = []   # (bound name, module, attribute)
         self.facades: dict[str, str] = {}                        # bound name -> "math" | "random"
@@ -136,6 +138,7 @@ class Lowerer:
                     name = self.name_of(st.children[0])
                     if name in ("make_part", "group_parts") and not self.prelude:
                         self.warn("SD207", st.children[0], f"re-declared default op '{name}' ignored; the built-in one is used")
+                        self._scan_unrun(st)
                         continue
                     if name in functions:
                         self.warn("SD305", st.children[0], f"function '{name}' is defined again; the later definition wins")
@@ -144,6 +147,7 @@ class Lowerer:
                     cname = str(st.children[0])
                     if cname in PREAMBLE_NAMES:
                         self.warn("SD207", st.children[0], f"copied preamble 'class {cname}' ignored; the built-in one is used")
+                        self._scan_unrun(st)
                     else:
                         raise self.unsupported(st, "class definition", "write helper functions instead of classes")
                 elif kind in ("assign", "annassign") and not self._calls_user(st):
@@ -152,6 +156,7 @@ class Lowerer:
                     if kind == "expr_stmt" and _is_string(st):
                         continue
                     self.warn("SD208", st, "module-level statement is not run (example call or script code)")
+                    self._scan_unrun(st)
                 elif kind == "pass_stmt":
                     continue
                 else:
@@ -161,6 +166,35 @@ class Lowerer:
         self._check_recursion()
         return ir.Module(self.filename, self.source, functions, tuple(constants),
                          tuple(self.imports), tuple(lib_imports))
+
+    _UNRUN_DUNDERS = frozenset({"__init__", "__repr__", "__str__", "__eq__", "__name__", "__main__"})
+
+    def _scan_unrun(self, tree) -> None:
+        """Code shapedsl tolerates but never runs (copied preambles, example calls, annotations)
+        must still be harmless if CPython ran it: no other dunder names, no other imports."""
+        for sub in tree.iter_subtrees():
+            if sub.data in ("import_name", "import_from"):
+                mods = [".".join(str(t) for t in dn.children[0].children) if sub.data == "import_name"
+                        else ".".join(str(t) for t in sub.children[0].children)
+                        for dn in (sub.children if sub.data == "import_name" else [sub])]
+                bad = [m for m in mods if m not in ("typing", "math", "random")]
+                if bad:
+                    self.diags.append(error("SD201", self.span(sub), f"'import {bad[0]}' is not allowed",
+                                            "even in code that shapedsl does not run"))
+        for tok in tree.scan_values(lambda v: isinstance(v, Token) and v.type == "NAME"):
+            name = normalize_name(str(tok))
+            if name.startswith("__") and name not in self._UNRUN_DUNDERS:
+                self.diags.append(error("SD202", self.span(tok), f"dunder name '{name}' is not allowed",
+                                        "even in code that shapedsl does not run"))
+
+    def _annotation(self, node) -> Optional[str]:
+        if node is None:
+            return None
+        for sub in node.iter_subtrees():
+            if sub.data in ("funccall", "lambdef", "walrus"):
+                raise self.unsupported(sub, "a call in an annotation", "annotations are type names")
+        self._scan_unrun(node)
+        return self._text(node)
 
     def _prepass(self, stmts) -> None:
         for st in stmts:
@@ -211,7 +245,7 @@ class Lowerer:
                 if dotted not in ("math", "random"):
                     raise self.err("SD201", st, f"'import {dotted}' is not allowed{where}",
                                    "only typing, math and random can be imported")
-                bound = str(dn.children[1]) if dn.children[1] is not None else dotted
+                bound = self.name_of(dn.children[1]) if dn.children[1] is not None else dotted
                 self.imports.append((bound, dotted, None))
                 self.facades[bound] = dotted
                 self.globals.add(bound)
@@ -231,7 +265,7 @@ class Lowerer:
                     raise self.err("SD203", ian, f"'random.{base}' is not allowed ({B.FORBIDDEN_RANDOM[base]})")
                 if base not in facade.attrs:
                     raise self.err("SD204", ian, f"'{module}.{base}' is not available")
-                bound = str(ian.children[1]) if ian.children[1] is not None else base
+                bound = self.name_of(ian.children[1]) if ian.children[1] is not None else base
                 self.imports.append((bound, module, base))
                 self.globals.add(bound)
             return
@@ -282,7 +316,7 @@ class Lowerer:
             if default is None and params and params[-1].default is not None:
                 raise self.err("SD101", ptok, "parameter without a default follows a parameter with a default")
             seen.add(pname)
-            ann_text = self._text(ann) if ann is not None else None
+            ann_text = self._annotation(ann)
             default_ir = self.expr(default) if default is not None else None
             params.append(ir.Param(pname, ann_text, _annotation_type(ann_text), default_ir, self.span(ptok)))
         stmts = list(_flatten(body.children)) if body.data == "suite" else [body]
@@ -307,7 +341,7 @@ class Lowerer:
         finally:
             self.scopes.pop()
             self.current_fn, self.loop_depth = outer_fn, outer_loop
-        return ir.FunctionDef(name, tuple(params), self._text(ret) if ret is not None else None,
+        return ir.FunctionDef(name, tuple(params), self._annotation(ret),
                               body_ir, doc, frozenset(local_names), self.span(st), self.span(name_tok), doc_line)
 
     def _text(self, node) -> str:
@@ -371,6 +405,7 @@ class Lowerer:
 
     def _s_annassign(self, st):
         target, ann, value = st.children
+        self._annotation(ann)
         tgt = self.target(target)
         if not isinstance(tgt, ir.Name):
             raise self.unsupported(target, "annotated assignment to a non-name")
@@ -526,12 +561,18 @@ class Lowerer:
                     self.calls.setdefault(self.current_fn, set()).add((scope.defs[name], sp))
                 return ir.Name(name, sp, Scope.LOCAL, depth)
         if name in self.globals:
+            if name in self.facades and not self._attribute_base:
+                raise self.unsupported(node, f"module '{self.facades[name]}' used as a value",
+                                       f"use {self.facades[name]}.<name> directly")
             if name in self.signatures and self.current_fn:
                 self.calls.setdefault(self.current_fn, set()).add((name, sp))
             return ir.Name(name, sp, Scope.GLOBAL)
         if name in ("make_part", "group_parts"):
             return ir.Name(name, sp, Scope.GLOBAL)
-        if name in B.FUNCTIONS or name in B.EXCEPTIONS:
+        if name in B.EXCEPTIONS:
+            raise self.unsupported(node, f"exception class {name} used as a value",
+                                   "exception classes appear only in `raise`")
+        if name in B.FUNCTIONS:
             return ir.Name(name, sp, Scope.BUILTIN)
         if name in ("math", "random"):
             raise self.err("SD301", node, f"name '{name}' is not defined", f"add 'import {name}' at the top of the file")
@@ -581,6 +622,8 @@ class Lowerer:
                 raise self.err(code, Span(self.filename, exc.line, exc.col, exc.line, exc.col + 1), msg)
             except (ValueError, SyntaxError) as exc:
                 raise self.err("SD101", s, f"invalid string literal: {exc}")
+        if sum(len(p) for p in parts if isinstance(p, str)) > self.limits.max_literal_chars:
+            raise self.err("SD209", node, f"string literal longer than {self.limits.max_literal_chars} characters")
         if all(isinstance(p, str) for p in parts):
             return ir.Const("".join(parts), self.span(node))
         merged: list = []
@@ -701,12 +744,19 @@ class Lowerer:
 
     def _attribute(self, node, as_call: bool):
         value_node, attr_tok = node.children
-        attr = str(attr_tok)
+        attr = normalize_name(str(attr_tok))
         if attr.startswith("__") or attr in ("gi_frame", "gi_code", "f_globals", "f_locals", "f_back", "tb_frame",
                                              "cr_frame", "ag_frame", "mro", "func_globals", "format", "format_map"):
             code = "SD202" if attr.startswith("__") else "SD204"
             raise self.err(code, attr_tok, f"attribute '{attr}' is not allowed")
-        value = self.expr(value_node)
+        self._attribute_base = True
+        try:
+            value = self.expr(value_node) if isinstance(value_node, Tree) and value_node.data == "var" \
+                else None
+        finally:
+            self._attribute_base = False
+        if value is None:
+            value = self.expr(value_node)
         if isinstance(value, ir.Name) and value.scope is Scope.GLOBAL and value.id in self.facades:
             module = self.facades[value.id]
             facade = B.MODULES[module]
@@ -747,6 +797,9 @@ class Lowerer:
             if sym not in BINARY_SYMBOLS:
                 raise self.unsupported(items[i], f"operator '{sym}'")
             right = self.expr(items[i + 1])
+            if sym == "%" and isinstance(left, ir.Const) and isinstance(left.value, str) and \
+                    re.search(r"%[-+ #0]*(\*|\d*\.\*)", left.value):
+                raise self.unsupported(items[i], "computed width (*) in %-formatting", "use an f-string")
             sp = self.span(node)
             sp = Span(sp.file, sp.line, sp.col, right.span.end_line or sp.end_line, right.span.end_col or sp.end_col)
             left = _fold(ir.BinOp(BINARY_SYMBOLS[sym], left, right, sp))
@@ -769,6 +822,7 @@ class Lowerer:
             value = self.expr(operand)
         finally:
             self._negating = False
+        self._attribute_base = False   # lowering the `m` of `m.attr` (a module may stand there)
         return _fold(ir.UnaryOp(Op.NEG if sym == "-" else Op.POS, value, self.span(node)))
 
     def _e_not_op(self, node):

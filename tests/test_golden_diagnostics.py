@@ -37,7 +37,7 @@ def test_golden_set_is_large_enough():
     assert len(FILES) >= 45
     for f in FILES:
         errors, warnings = parse_header(f.read_text())
-        assert errors or warnings or "valid" in f.name, f"{f.name} declares no expectation"
+        assert errors or warnings or "valid" in f.name or "isolated" in f.name, f"{f.name} declares no expectation"
 
 
 @pytest.mark.parametrize("path", FILES, ids=[f.stem for f in FILES])

@@ -52,12 +52,12 @@ def run_reference(lib: Library, name: str, frames: np.ndarray, paramsets: list[d
 
 
 # Compiling one implementation costs about 1-2 s the first time (then it loads from the
-# on-disk cache in milliseconds); the interpreter runs 3,000-10,000 executions a second.
-FAST_MIN_EXECUTIONS = 4000
+# on-disk cache in milliseconds); the interpreter runs about 1,500-5,000 executions a second.
+FAST_MIN_EXECUTIONS = 1500
 
 
 def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
-             limits: Limits = DEFAULT_LIMITS) -> Executed:
+             limits: Limits = DEFAULT_LIMITS, min_executions: int = FAST_MIN_EXECUTIONS) -> Executed:
     """The numba path, falling back to the reference path (with the reason) when needed."""
     try:
         from shapedsl.backends.numba_codegen import Unsupported
@@ -67,7 +67,7 @@ def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
         ex.reason = f"numba is not installed ({exc}); pip install 'shapedsl[fast]'"
         return ex
     try:
-        batch = compile_batch(lib, name, paramsets, limits, min_executions=FAST_MIN_EXECUTIONS,
+        batch = compile_batch(lib, name, paramsets, limits, min_executions=min_executions,
                               executions=len(frames) * len(paramsets))
     except Unsupported as exc:
         ex = run_reference(lib, name, frames, paramsets, limits)
@@ -79,5 +79,7 @@ def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
 
 
 def run(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict], fast: bool = True,
-        limits: Limits = DEFAULT_LIMITS) -> Executed:
-    return (run_fast if fast else run_reference)(lib, name, frames, paramsets, limits)
+        limits: Limits = DEFAULT_LIMITS, min_executions: int = FAST_MIN_EXECUTIONS) -> Executed:
+    if fast:
+        return run_fast(lib, name, frames, paramsets, limits, min_executions)
+    return run_reference(lib, name, frames, paramsets, limits)

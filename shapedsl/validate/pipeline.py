@@ -37,6 +37,7 @@ class Options:
     threshold: float = 0.25         # largest corner distance of a valid match (unit-sphere frame)
     min_shapes: int = 2             # a function validates on at least this many seed shapes
     fast: bool = True               # numba executors where the IR allows
+    compile_threshold: int = 1500   # compile an uncached executor only for this many executions
     seed: int = 0                   # for subsampling parameter sets
     token_weight: float = 1.0       # objective = tokens * token_weight + error_weight * error
     error_weight: float = 10.0
@@ -141,7 +142,7 @@ def validate_function(interface: Library, name: str, seed: SeedDir, triplets: li
         ir_.compiled = True
         if not groups or not paramsets:
             continue
-        ex = executors.run(lib, name, frames, paramsets, options.fast, limits)
+        ex = executors.run(lib, name, frames, paramsets, options.fast, limits, options.compile_threshold)
         ir_.backend, ir_.reason = ex.path, ex.reason
         n = len(paramsets)
         for g_i, g in enumerate(groups):

@@ -1,5 +1,5 @@
-# A mutable default argument keeps state between calls (as in CPython): the second run differs.
-# expect: SD507 11:5
+# A mutable default argument would keep state between calls in CPython; shapedsl restores
+# module state after every call, so repeated runs agree and no SD507 is reported.
 from typing import List
 
 
