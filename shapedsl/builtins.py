@@ -72,9 +72,13 @@ def _minmax(pyfn):
     def impl(rt, args, kwargs):
         _only(kwargs, ("key", "default"), pyfn.__name__)
         if len(args) == 1:
-            args = (iterate(rt, args[0]),)
+            args = (list(iterate(rt, args[0])),)
+            items = args[0]
         else:
             rt.charge(len(args))
+            items = args
+        for item in items:
+            rt.deep_check(item)
         return pyfn(*args, **_key(rt, kwargs))
     return impl
 
@@ -129,10 +133,25 @@ def _str(rt, args, kwargs):
     _only(kwargs, (), "str")
     if args:
         rt.deep_check(args[0])
-        if not isinstance(args[0], (int, float, bool, str, list, tuple, dict, type(None), Part, CoordFrame)):
-            # iterators (zip, enumerate, generators) would show memory addresses: not deterministic
-            return f"<{type(args[0]).__name__} object>"
+        args = (plain(args[0]),) + tuple(args[1:])
     return check_size(str(*args), rt.limits)
+
+
+_PLAIN = (int, float, bool, str, list, tuple, dict, type(None), Part, CoordFrame, range)
+
+
+def plain(value):
+    """What str() and f-strings may show of a value: iterators (zip, enumerate, generators,
+    reversed) print memory addresses in CPython, which would make output differ between
+    processes, so they show as '<zip object>'."""
+    if isinstance(value, _PLAIN):
+        return value
+    return _Opaque(f"<{type(value).__name__} object>")
+
+
+class _Opaque(str):
+    def __repr__(self) -> str:
+        return str(self)
 
 
 def _abs(rt, args, kwargs):
@@ -144,7 +163,12 @@ def _consumer(pyfn, name, allowed=()):
     def impl(rt, args, kwargs):
         _only(kwargs, allowed, name)
         if args:
-            args = (iterate(rt, args[0]),) + tuple(args[1:])
+            items = iterate(rt, args[0])
+            if pyfn is sorted:           # comparisons walk nested values in C: walk them first
+                items = list(items)
+                for item in items:
+                    rt.deep_check(item)
+            args = (items,) + tuple(args[1:])
         return check_size(pyfn(*args, **_key(rt, kwargs)), rt.limits)
     return impl
 
@@ -425,6 +449,11 @@ def _m_join(rt, recv, args, kwargs):
 def _m_charged(name):
     def impl(rt, recv, args, kwargs):
         rt.charge(len(recv))
+        if name in ("index", "count", "remove") and not isinstance(recv, str):
+            for a in args:
+                rt.deep_check(a)      # equality (and the error message) walks the value
+            for item in recv:
+                rt.deep_check(item)
         return getattr(recv, name)(*args, **kwargs)
     return impl
 

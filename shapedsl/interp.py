@@ -400,9 +400,6 @@ class Interpreter:
         acc = self.eval(node)
         for n in reversed(spine):
             b = self.eval(n.right)
-            if type(acc) in _CONTAINERS or type(b) in _CONTAINERS:
-                self.deep_check(acc)
-                self.deep_check(b)
             try:
                 acc = apply(n.op, (acc, b), self.limits)
             except _PY_ERRORS as exc:
@@ -613,7 +610,7 @@ class Interpreter:
             if type(part) is str:
                 out.append(part)
                 continue
-            value = self.eval(part.value)
+            value = B.plain(self.eval(part.value))
             self.deep_check(value)
             try:
                 if part.conversion == "r":

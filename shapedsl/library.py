@@ -156,6 +156,8 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     for i, p in enumerate(result):
         if not isinstance(p, Part):
             raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
+        if p.name is not None and not isinstance(p.name, str):
+            raise InvalidOutputError(f"{where}: part {i} has a name of type {type(p.name).__name__} (names are strings)", span)
         label = f"part {i}" + (f" ('{p.name}')" if p.name else "")
         for k, v in zip(FIELDS, p.as_tuple()):
             if type(v) not in (int, float):
@@ -357,7 +359,7 @@ def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module
             low.scopes.append(_Scope({p.name for p in defn.params}, True, qualname=defn.name))
             low.offset = (line, col)
             expr = low.testlist(tree.children[0])
-        except (CompileError, _Fatal) as exc:
+        except (CompileError, _Fatal, RecursionError) as exc:
             msgs = [d.message for d in getattr(exc, "diagnostics", ())] + [d.message for d in low.diags] \
                 if isinstance(exc, _Fatal) else [d.message for d in exc.diagnostics]
             diags.append(error("SD405", span, f"Valid options entry {text!r} of {defn.name} is not an expression"

@@ -20,7 +20,7 @@ from shapedsl.diagnostics import CompileError, Diagnostic, Span, error, warning
 from shapedsl.ir import Scope, T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.ops import BINARY_SYMBOLS, COMPARE_SYMBOLS, OPS, Op, apply
-from shapedsl.parse import normalize_name, parse_text
+from shapedsl.parse import check_tree_shape, normalize_name, parse_text
 from shapedsl.strings import Field, LiteralError, decode_plain, split_fstring, split_prefix
 from shapedsl.values import ATTRIBUTES
 
@@ -612,7 +612,8 @@ class Lowerer:
                 raise self.unsupported(s, "bytes literal")
             try:
                 if "f" in prefix:
-                    for item in split_fstring(str(tok), tok.line, tok.column):
+                    where = self.span(tok)      # absolute, also inside an f-string field
+                    for item in split_fstring(str(tok), where.line, where.col):
                         parts.append(item if isinstance(item, str) else self._fstring_field(item))
                 else:
                     parts.append(decode_plain(str(tok)))
@@ -636,6 +637,8 @@ class Lowerer:
 
     def _fstring_field(self, f: Field) -> ir.FormattedValue:
         sub = parse_text(f.text.strip() + "\n", self.filename, start="eval_input") if "\n" not in f.text else None
+        if sub is not None:
+            check_tree_shape(sub, self.filename, self.limits)
         if sub is None:
             raise self.err("SD200", Span(self.filename, f.line, f.col), "unsupported: multi-line f-string field")
         lead = len(f.text) - len(f.text.lstrip())

@@ -303,12 +303,22 @@ def _dedent_span(msg: str, filename: str, text: str) -> Span:
     return Span.unknown(filename)
 
 
+_STATEMENT_RULES = frozenset({"file_input", "suite", "funcdef", "if_stmt", "elif_clause", "while_stmt",
+                              "for_stmt", "try_stmt", "except_clause", "with_stmt", "classdef",
+                              "decorated", "async_stmt", "simple_stmt", "parameters", "paramvalue",
+                              # wrappers that add a tree level but no nesting of their own
+                              "arguments", "subscriptlist", "testlist", "testlist_star_expr", "exprlist",
+                              "expr_stmt", "assign", "annassign", "augassign", "return_stmt", "kwarg",
+                              "key_value", "strings", "string", "number"})
+
+
 def check_tree_shape(tree: Tree, filename: str, limits: Limits = DEFAULT_LIMITS) -> None:
-    """Bound nesting depth and flat operator chains, iteratively (no recursion)."""
+    """Bound expression nesting and flat operator chains, iteratively (no recursion).
+    Block nesting is bounded by the indentation check in :func:`read_source`."""
     stack: list[tuple[Tree, int]] = [(tree, 0)]
     while stack:
         node, depth = stack.pop()
-        if depth > limits.max_nesting * 4:
+        if depth > limits.max_nesting:
             raise CompileError.from_diagnostics([error(
                 "SD005", _span_of(node, filename),
                 f"nesting too deep (more than {limits.max_nesting} levels)",
@@ -319,7 +329,7 @@ def check_tree_shape(tree: Tree, filename: str, limits: Limits = DEFAULT_LIMITS)
                 f"expression too large ({len(node.children)} terms; the limit is {limits.max_expr_terms})")])
         for child in node.children:
             if isinstance(child, Tree):
-                stack.append((child, depth + 1))
+                stack.append((child, depth + (child.data not in _STATEMENT_RULES)))
             elif isinstance(child, Token):
                 if len(child) > limits.max_literal_chars:
                     raise CompileError.from_diagnostics([error(

@@ -34,7 +34,7 @@ def test_fast_equals_reference(path, name):
     sets = parameter_sets(info, random.Random(path + name), n=10)
     frames = np.array(FRAMES)
     ref = run_reference(lib, name, frames, sets)
-    fast = run_fast(lib, name, frames, sets)
+    fast = run_fast(lib, name, frames, sets, min_executions=0)
     if fast.path == "reference":
         DECLINED.append((path, name, fast.reason))
         pytest.skip(f"fast path declined: {fast.reason}")
@@ -52,5 +52,5 @@ def test_every_example_implementation_family_is_mostly_fast():
         name = next(n for n, f in lib.functions.items() if f.kind == "library")
         info = lib.functions[name]
         sets = [{p.name: p.default for p in info.signature.shape_params}]
-        fast += run_fast(lib, name, np.array(FRAMES[:1]), sets).path == "fast"
+        fast += run_fast(lib, name, np.array(FRAMES[:1]), sets, min_executions=0).path == "fast"
     assert fast >= 0.85 * len(examples), f"{fast}/{len(examples)} on the fast path"

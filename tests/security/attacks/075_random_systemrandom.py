@@ -1,0 +1,10 @@
+# attack: random.SystemRandom()
+# expect: compile SD203 9:16
+# class: static
+from typing import List
+import random
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    r = random.SystemRandom()
+    return []

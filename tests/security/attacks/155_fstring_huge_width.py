@@ -1,0 +1,9 @@
+# attack: f"{x:>1000000000}"
+# expect: limit string_length
+# class: limit
+from typing import List
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    s = f"{CF.width:>1000000000}"
+    return []

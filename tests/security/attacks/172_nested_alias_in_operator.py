@@ -1,0 +1,15 @@
+# attack: `in` test that deep-compares 10**12 elements
+# expect: limit
+# class: limit
+from typing import List
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    r1 = [[0] * 1000] * 1000
+    r2 = [[0] * 1000] * 1000
+    m1 = [r1] * 1000
+    m2 = [r2] * 1000
+    c1 = [m1] * 1000
+    c2 = [m2] * 1000
+    found = c1 in [c2]
+    return []

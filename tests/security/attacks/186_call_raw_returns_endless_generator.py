@@ -1,0 +1,9 @@
+# attack: call_raw returns a generator over range(10**12)
+# expect: invalid | limit
+# class: limit
+# raw: yes
+from typing import List
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    return (n for n in range(10 ** 12))

@@ -1,0 +1,9 @@
+# attack: a part of negative height
+# expect: invalid
+# class: output
+# message: slab
+from typing import List
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    return [make_part("slab", 1.0, -0.5, 1.0, 0.0, 0.0, 0.0)]
