@@ -173,6 +173,7 @@ def write_pictures(res: ValidationResult, out: Path) -> list[str]:
     except ImportError as exc:      # the geometry extra is not installed
         return [f"no pictures: {exc}"]
     notes = []
+    (out / "pictures").mkdir(parents=True, exist_ok=True)
     for sid in res.programs:
         try:
             parts = load_program(out / "programs" / f"{sid}.py").execute()
