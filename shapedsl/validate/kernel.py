@@ -1,0 +1,127 @@
+"""The numba kernel of the corner-distance matching (see ``metric``): module-level functions,
+so numba can cache them on disk (functions built inside a closure cannot be cached)."""
+import math
+
+import numba
+import numpy as np
+
+
+@numba.njit(cache=True)
+def _corners(boxes):
+    c = np.empty((boxes.shape[0], 8, 3))
+    for i in range(boxes.shape[0]):
+        k = 0
+        for sx in (-0.5, 0.5):
+            for sy in (-0.5, 0.5):
+                for sz in (-0.5, 0.5):
+                    c[i, k, 0] = boxes[i, 3] + sx * boxes[i, 0]
+                    c[i, k, 1] = boxes[i, 4] + sy * boxes[i, 1]
+                    c[i, k, 2] = boxes[i, 5] + sz * boxes[i, 2]
+                    k += 1
+    return c
+
+
+@numba.njit(cache=True)
+def _cost(pred, target):
+    m, n = pred.shape[0], target.shape[0]
+    cp = _corners(pred)
+    ct = _corners(target)
+    cost = np.empty((m, n))
+    dist = np.empty((8, 8))
+    for i in range(m):
+        for j in range(n):
+            for a in range(8):
+                for b in range(8):
+                    dx = cp[i, a, 0] - ct[j, b, 0]
+                    dy = cp[i, a, 1] - ct[j, b, 1]
+                    dz = cp[i, a, 2] - ct[j, b, 2]
+                    dist[a, b] = math.sqrt((dx * dx + dy * dy) + dz * dz)
+            worst = 0.0
+            for a in range(8):
+                best = np.inf
+                for b in range(8):
+                    best = min(best, dist[a, b])
+                worst = max(worst, best)
+            for b in range(8):
+                best = np.inf
+                for a in range(8):
+                    best = min(best, dist[a, b])
+                worst = max(worst, best)
+            cost[i, j] = worst
+    return cost
+
+
+@numba.njit(cache=True)
+def _hungarian(cost):
+    # O(n^3) shortest augmenting paths (Kuhn-Munkres with potentials), square matrices.
+    n = cost.shape[0]
+    u = np.zeros(n + 1)
+    v = np.zeros(n + 1)
+    p = np.zeros(n + 1, dtype=np.int64)
+    way = np.zeros(n + 1, dtype=np.int64)
+    for i in range(1, n + 1):
+        p[0] = i
+        j0 = 0
+        minv = np.full(n + 1, np.inf)
+        used = np.zeros(n + 1, dtype=np.bool_)
+        while True:
+            used[j0] = True
+            i0 = p[j0]
+            delta = np.inf
+            j1 = 0
+            for j in range(1, n + 1):
+                if not used[j]:
+                    cur = cost[i0 - 1, j - 1] - u[i0] - v[j]
+                    if cur < minv[j]:
+                        minv[j] = cur
+                        way[j] = j0
+                    if minv[j] < delta:
+                        delta = minv[j]
+                        j1 = j
+            for j in range(n + 1):
+                if used[j]:
+                    u[p[j]] += delta
+                    v[j] -= delta
+                else:
+                    minv[j] -= delta
+            j0 = j1
+            if p[j0] == 0:
+                break
+        while True:
+            j1 = way[j0]
+            p[j0] = p[j1]
+            j0 = j1
+            if j0 == 0:
+                break
+    assign = np.empty(n, dtype=np.int64)      # row -> column
+    for j in range(1, n + 1):
+        assign[p[j] - 1] = j - 1
+    return assign
+
+
+@numba.njit(cache=True)
+def match_one(pred, target, threshold):
+    n = target.shape[0]
+    if pred.shape[0] != n or n == 0:
+        return np.inf
+    cost = _cost(pred, target)
+    assign = _hungarian(cost)
+    total = 0.0
+    for i in range(n):
+        c = cost[i, assign[i]]
+        if c > threshold:
+            return np.inf
+        total += c
+    return total / n
+
+
+@numba.njit(cache=True)
+def match_batch(pred, offsets, ok, target, threshold):
+    e = offsets.shape[0] - 1
+    out = np.empty(e)
+    for k in range(e):
+        if ok[k]:
+            out[k] = match_one(pred[offsets[k]:offsets[k + 1]], target, threshold)
+        else:                  # a failed execution
+            out[k] = np.inf
+    return out
