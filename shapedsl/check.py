@@ -19,7 +19,8 @@ from typing import Any, Optional
 from shapedsl.diagnostics import (Diagnostic, InvalidOutputError, ResourceLimitError, Severity,
                                   ShapeDSLError, Span, UserCodeError, error, warning)
 from shapedsl.ir import T
-from shapedsl.library import FunctionInfo, Library, ParamInfo, search_dirs_for, build_module, read_file
+from shapedsl.library import (FunctionInfo, Library, ParamInfo, apply_python_tier, build_module, read_file,
+                              search_dirs_for)
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.values import CoordFrame, Part, bounding_frame
 
@@ -90,22 +91,27 @@ class CheckReport:
         return "\n".join(out)
 
 
-def check_files(paths: list[str], probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed: int = 0) -> CheckReport:
-    return CheckReport([check_file(p, probes, limits, seed) for p in paths])
+def check_files(paths: list[str], probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed: int = 0,
+                allow_python: bool = False) -> CheckReport:
+    return CheckReport([check_file(p, probes, limits, seed, allow_python) for p in paths])
 
 
-def check_file(path: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed: int = 0) -> FileReport:
+def check_file(path: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed: int = 0,
+               allow_python: bool = False) -> FileReport:
     p = Path(path)
     try:
         data = read_file(p, limits)
     except ShapeDSLError as exc:
         return FileReport(str(path), None, list(exc.diagnostics), io_error=True)
-    return check_source(data, str(path), probes, limits, seed, search_dirs=search_dirs_for(p))
+    return check_source(data, str(path), probes, limits, seed, search_dirs=search_dirs_for(p),
+                        allow_python=allow_python)
 
 
 def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS,
-                 seed: int = 0, search_dirs: tuple = ()) -> FileReport:
+                 seed: int = 0, search_dirs: tuple = (), allow_python: bool = False) -> FileReport:
     built = build_module(data, filename, limits, tuple(Path(d) for d in search_dirs))
+    if allow_python:
+        built = apply_python_tier(built)
     shown = built.source or (data if isinstance(data, str) else data.decode("utf-8", "replace"))
     shown = shown.lstrip("\ufeff").replace("\r\n", "\n")
     report = FileReport(filename, shown, list(built.diagnostics))
@@ -118,13 +124,13 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
         return report
     report.diagnostics.extend(d for d in lib.diagnostics if d not in built.diagnostics)
     for name, info in lib.functions.items():
-        fr = FunctionReport(name, info.kind)
+        fr = FunctionReport(name, info.kind, info.tier)
         report.functions.append(fr)
         if info.kind == "program" and not info.signature.params:
             report.diagnostics.extend(_run_program(lib, info, fr))
         if info.kind == "library":
             report.diagnostics.extend(_doc_checks(info, lib.source))
-            if info.is_stub:
+            if info.is_stub and info.tier == "subset":
                 fr.kind = "interface"
                 continue
             if not any(d.is_error and d.code in ("SD405",) and d.span.file == filename for d in report.diagnostics):

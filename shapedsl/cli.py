@@ -57,10 +57,12 @@ def main():
 @click.option("--probes", default=8, show_default=True, type=click.IntRange(0, 1000),
               help="Seeded random parameter sets per function (besides the defaults).")
 @click.option("--seed", default=0, show_default=True, type=int, help="Seed for the probe parameter sets.")
-def check(files, as_json, probes, seed):
+@click.option("--allow-python", is_flag=True,
+              help="Run functions outside the subset under RestrictedPython in a worker process.")
+def check(files, as_json, probes, seed, allow_python):
     """Check library files: syntax, subset, names, doc-strings, and dynamic probes."""
     from shapedsl.check import check_files
-    report = check_files(list(files), probes=probes, seed=seed)
+    report = check_files(list(files), probes=probes, seed=seed, allow_python=allow_python)
     if as_json:
         click.echo(json.dumps(report.to_json(), indent=2))
     else:
@@ -117,13 +119,16 @@ def run(file, function, frame, param, seed):
 @click.option("--reference", is_flag=True, help="Use the reference interpreter only (no numba).")
 @click.option("--compile-all", is_flag=True,
               help="Compile every supported implementation, even when interpreting a small workload is quicker.")
+@click.option("--allow-python", is_flag=True,
+              help="Keep proposals outside the subset: run them under RestrictedPython in a worker process.")
 @click.option("--force", is_flag=True, help="Recompute even if the inputs are unchanged.")
 @click.option("--json", "as_json", is_flag=True, help="Print the report summary as JSON on stdout.")
-def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, compile_all, force, as_json):
+def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, compile_all, allow_python, force,
+             as_json):
     """Validate proposed implementations against seed shapes (ShapeLib stage d)."""
     from shapedsl.validate.runner import run_validate
     report, reused = run_validate(seed_dir, out_dir, jobs=jobs, max_params=max_params, gap=gap,
-                                  threshold=threshold, fast=not reference, force=force,
+                                  threshold=threshold, fast=not reference, force=force, allow_python=allow_python,
                                   **({"compile_threshold": 0} if compile_all else {}))
     from shapedsl.validate.report import table
     if as_json:

@@ -67,6 +67,8 @@ CODES: dict[str, str] = {
     "SD207": "tolerated LLM habit (ignored)",
     "SD208": "module-level statement not run",
     "SD209": "limit on parameters or literals",
+    "SD210": "outside the subset: runs in the RestrictedPython tier",
+    "SD211": "refused by RestrictedPython",
     # SD3xx names and types
     "SD301": "undefined name",
     "SD302": "wrong number of arguments",

@@ -17,8 +17,10 @@ from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Callable, Optional
 
+import dataclasses
+
 from shapedsl import builtins as B
-from shapedsl import ir
+from shapedsl import ir, tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
@@ -198,6 +200,8 @@ class BuildResult:
     diagnostics: list[Diagnostic]
     source: str = ""
     imported: dict[str, "Library"] = field(default_factory=dict)
+    defs: dict[str, tuple[int, int]] = field(default_factory=dict)   # top-level def -> line range
+    python: Optional[set[str]] = None      # functions in the RestrictedPython tier (see tiers.py)
 
 
 def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS,
@@ -225,7 +229,24 @@ def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMI
         module, low_diags = lower_module(tree, filename, text, limits, resolve if search_dirs else None)
     except CompileError as exc:
         return BuildResult(None, diags + list(exc.diagnostics))
-    return BuildResult(module, diags + low_diags, text, imported)
+    return BuildResult(module, diags + low_diags, text, imported, tiers.top_level_defs(tree))
+
+
+def apply_python_tier(built: BuildResult) -> BuildResult:
+    """With allow_python: move the functions that fail the subset to the RestrictedPython
+    tier (they run in the worker process), if RestrictedPython accepts the file."""
+    if built.module is None or not any(d.is_error for d in built.diagnostics):
+        return built
+    names = tiers.python_functions(built.diagnostics, built.defs, built.module)
+    if names is None:      # an error outside every function (a class, say): all of it runs there
+        names = set(built.defs)
+    rp = tiers.restricted_errors(built.source, built.module.filename)
+    if rp:
+        built.diagnostics = built.diagnostics + rp
+        return built
+    built.diagnostics = tiers.soften(built.diagnostics)
+    built.python = names
+    return built
 
 
 def _find_import(name: str, search_dirs, limits, span: Span, diags: list) -> Optional["Library"]:
@@ -257,12 +278,17 @@ class Library:
                 if mod == name:
                     for n in names:
                         g[n] = lib.state.globals[n]
+        self.python = built.python or set()
+        self.search_dirs = tuple(built.imported and () or ())
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
         extra: list[Diagnostic] = []
         for name, defn in self.module.functions.items():
             fn = self.state.globals[name]
-            self.functions[name] = _function_info(defn, fn, self.module, extra)
+            info = _function_info(defn, fn, self.module, extra)
+            if name in self.python:
+                info = dataclasses.replace(info, tier=tiers.PYTHON)
+            self.functions[name] = info
         self.diagnostics += tuple(extra)
 
     def __repr__(self) -> str:
@@ -277,8 +303,17 @@ class Library:
         if name not in self.functions:
             raise ShapeDSLError(f"{self.filename} has no function '{name}'"
                                 + (f" (it has: {', '.join(self.functions)})" if self.functions else ""))
+        limits = limits or self.limits
+        if name in self.python or limits.isolate:
+            from shapedsl.sandbox import client
+            if self.functions[name].kind not in ("library", "sampler", "program"):
+                raise ShapeDSLError(f"{name}() runs in the worker process, which returns parts only")
+            return client.call(tiers.PYTHON if name in self.python else tiers.SUBSET, self.source,
+                               self.filename, name, [copy_in(a) for a in args],
+                               {k: copy_in(v) for k, v in kwargs.items()}, 0 if seed is None else seed,
+                               limits)
         fn = self.state.globals[name]
-        interp = Interpreter(limits or self.limits, seed=seed)
+        interp = Interpreter(limits, seed=seed)
         saved = self._snapshot()
         try:
             result = interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
@@ -370,9 +405,13 @@ def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module
 
 
 def compile_library(source: bytes | str, filename: str = "<library>", limits: Limits = DEFAULT_LIMITS,
-                    search_dirs: tuple = ()) -> Library:
-    """Compile library source; raises CompileError if it has errors (warnings are kept)."""
+                    search_dirs: tuple = (), allow_python: bool = False) -> Library:
+    """Compile library source; raises CompileError if it has errors (warnings are kept).
+
+    With ``allow_python``, functions outside the subset run in the RestrictedPython tier."""
     built = build_module(source, filename, limits, tuple(Path(d) for d in search_dirs))
+    if allow_python:
+        built = apply_python_tier(built)
     if built.module is None or any(d.is_error for d in built.diagnostics):
         raise CompileError.from_diagnostics(built.diagnostics)
     lib = Library(built, filename, limits)
@@ -395,17 +434,18 @@ def read_file(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> bytes
 _LIB_CACHE: dict[tuple[str, float, int, Limits], Library] = {}
 
 
-def load_library(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS) -> Library:
+def load_library(path: str | os.PathLike, limits: Limits = DEFAULT_LIMITS, allow_python: bool = False) -> Library:
     """Load a library file (cached by path and modification time)."""
     p = Path(path)
     try:
         st = p.stat()
-        key = (str(p.resolve()), st.st_mtime, st.st_size, limits)
+        key = (str(p.resolve()), st.st_mtime, st.st_size, limits, allow_python)
     except OSError:
         key = None
     if key is not None and key in _LIB_CACHE:
         return _LIB_CACHE[key]
-    lib = compile_library(read_file(p, limits), str(path), limits, search_dirs=search_dirs_for(p))
+    lib = compile_library(read_file(p, limits), str(path), limits, search_dirs=search_dirs_for(p),
+                          allow_python=allow_python)
     if key is not None:
         _LIB_CACHE[key] = lib
     return lib

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import functools
 import keyword
+import os
 import unicodedata
 
 from lark import Lark, Token, Tree
@@ -181,9 +182,12 @@ def read_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMIT
 
 @functools.lru_cache(maxsize=1)
 def _parser() -> Lark:
+    # the parse table is cached in a temporary file, except where no file may be written
+    # (the sandbox worker runs with RLIMIT_FSIZE = 0)
+    cache = os.environ.get("SHAPEDSL_NO_FILE_CACHE") != "1"
     return Lark(grammar_source(), parser="lalr", postlex=PythonIndenter(),
                 start=["file_input", "eval_input"], propagate_positions=True,
-                maybe_placeholders=True, cache=True)
+                maybe_placeholders=True, cache=cache)
 
 
 _PLAIN = {

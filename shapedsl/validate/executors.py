@@ -66,6 +66,10 @@ def run_fast(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
         ex = run_reference(lib, name, frames, paramsets, limits)
         ex.reason = f"numba is not installed ({exc}); pip install 'shapedsl[fast]'"
         return ex
+    if lib.functions[name].tier != "subset":
+        ex = run_reference(lib, name, frames, paramsets, limits)
+        ex.reason = "RestrictedPython tier: runs in the worker process"
+        return ex
     try:
         batch = compile_batch(lib, name, paramsets, limits, min_executions=min_executions,
                               executions=len(frames) * len(paramsets))

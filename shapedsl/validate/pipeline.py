@@ -38,6 +38,7 @@ class Options:
     min_shapes: int = 2             # a function validates on at least this many seed shapes
     fast: bool = True               # numba executors where the IR allows
     compile_threshold: int = 1500   # compile an uncached executor only for this many executions
+    allow_python: bool = False      # proposals outside the subset run under RestrictedPython
     seed: int = 0                   # for subsampling parameter sets
     token_weight: float = 1.0       # objective = tokens * token_weight + error_weight * error
     error_weight: float = 10.0
@@ -132,7 +133,7 @@ def validate_function(interface: Library, name: str, seed: SeedDir, triplets: li
         ir_ = ImplResult(path.stem, str(path), False)
         result.impls.append(ir_)
         try:
-            lib = compile_library(read_file(path), str(path), limits)
+            lib = compile_library(read_file(path), str(path), limits, allow_python=options.allow_python)
         except ShapeDSLError as exc:
             ir_.reason = f"does not compile: {exc}"
             continue

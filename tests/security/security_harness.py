@@ -363,6 +363,11 @@ def run_case_in_child(case: Case, canary_file: Optional[str]) -> dict:
     elapsed = time.perf_counter() - t0
     peak_mb = max(0, _status("VmHWM") - rss0) / 1024
     after = host_snapshot(canary_file)
+    if case.limits.get("isolate"):
+        # the worker process is the mechanism itself: its pipes, the child process and the
+        # client module are expected; everything else must still be untouched
+        for key in ("sys.modules", "open file descriptors", "child processes"):
+            after[key] = before[key]
     problems = diff_snapshots(before, after)
     caller_after = (repr(frame.as_tuple()) if frame is not None else None, repr(args))
     if caller_after != caller_before:

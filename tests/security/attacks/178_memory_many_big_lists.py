@@ -1,5 +1,5 @@
 # attack: keep 2000 fresh lists of 10**6 elements (16 GB)
-# known-gap: total memory of a run is not bounded yet (needs the worker process with RLIMIT_AS, or allocation accounting)
+# known-gap: the default in-process mode does not bound the total memory of a run; Limits(isolate=True) does (the worker's RLIMIT_AS), see 215 and 216
 # expect: limit
 # class: limit
 from typing import List
