@@ -23,6 +23,7 @@ from shapedsl.ops import LimitExceeded, Op, apply, check_size
 from shapedsl.values import ATTRIBUTES, CoordFrame, Part
 
 _CONTAINERS = (list, tuple, dict)
+_ALLOCATED = (list, tuple, dict, str)
 _PY_ERRORS = (ArithmeticError, ValueError, TypeError, LookupError, AttributeError, AssertionError,
               NameError, RuntimeError)
 _BREAK, _CONTINUE, _RETURN = object(), object(), object()
@@ -79,6 +80,7 @@ class Interpreter:
         self.limits = limits
         self.rng = random.Random(seed) if seed is not None else None
         self.steps = 0
+        self.cells = 0
         self.next_check = 1024
         self.parts = 0
         self.depth = 0
@@ -101,6 +103,20 @@ class Interpreter:
         if time.monotonic() > self.deadline:
             raise LimitExceeded("timeout_s", f"call took longer than {self.limits.timeout_s} s")
         self.next_check = min(self.steps + 1024, self.limits.steps + 1)
+
+    def alloc(self, value):
+        """Charge a new list, tuple, dict or string to the call's allocation budget, so that
+        the total memory of a run is bounded in-process too (not just each object's size)."""
+        t = type(value)
+        if t is str:
+            self.cells += (len(value) >> 3) + 1
+        elif t in _CONTAINERS:
+            self.cells += len(value) + 1
+        else:
+            return value
+        if self.cells > self.limits.memory_cells:
+            raise LimitExceeded("memory_cells", f"more than {self.limits.memory_cells} cells allocated in one call")
+        return value
 
     def count_part(self) -> None:
         self.parts += 1
@@ -161,7 +177,7 @@ class Interpreter:
             return self.call_user(fn, args, kwargs, span)
         if isinstance(fn, B.Builtin):
             try:
-                return fn.impl(self, args, kwargs)
+                return self.alloc(fn.impl(self, args, kwargs))
             except (_Raised, LimitExceeded):
                 raise
             except _PY_ERRORS as exc:
@@ -245,9 +261,12 @@ class Interpreter:
         if type(current) is list and op is Op.ADD and not isinstance(value, (list, tuple, str, range, dict)):
             value = list(B.iterate(self, value))
         try:
-            return apply(op, (current, value), self.limits, inplace=True)
+            result = apply(op, (current, value), self.limits, inplace=True)
         except _PY_ERRORS as exc:
             raise _pyerr(exc, span) from None
+        if type(result) in _ALLOCATED:
+            self.alloc(value if result is current else result)     # `lst += x` grows by len(x)
+        return result
 
     def s_ExprStmt(self, st: ir.ExprStmt):
         self.eval(st.value)
@@ -404,6 +423,8 @@ class Interpreter:
                 acc = apply(n.op, (acc, b), self.limits)
             except _PY_ERRORS as exc:
                 raise _pyerr(exc, n.span) from None
+            if type(acc) in _ALLOCATED:
+                self.alloc(acc)
         return acc
 
     def deep_check(self, value) -> None:
@@ -476,7 +497,13 @@ class Interpreter:
                     args = [self.eval(a) for a in node.args]
                     kwargs = {k.name: self.eval(k.value) for k in node.keywords}
                     try:
-                        return impl(self, recv, args, kwargs)
+                        result = impl(self, recv, args, kwargs)
+                        if result is None and type(recv) is list and f.attr in ("append", "insert"):
+                            self.cells += 1
+                        elif result is None and type(recv) is list and f.attr == "extend" and args \
+                                and hasattr(args[0], "__len__"):
+                            self.cells += len(args[0])
+                        return self.alloc(result)
                     except (_Raised, LimitExceeded):
                         raise
                     except _PY_ERRORS as exc:
@@ -509,16 +536,17 @@ class Interpreter:
             raise _pyerr(exc, node.span) from None
         if type(index) is slice and isinstance(result, (list, tuple, str)):
             self.charge(len(result))
+            self.alloc(result)
         return result
 
     def e_Slice(self, node: ir.Slice):
         return slice(*(self.eval(x) if x is not None else None for x in (node.lower, node.upper, node.step)))
 
     def e_ListExpr(self, node: ir.ListExpr):
-        return [self.eval(e) for e in node.elts]
+        return self.alloc([self.eval(e) for e in node.elts])
 
     def e_TupleExpr(self, node: ir.TupleExpr):
-        return tuple(self.eval(e) for e in node.elts)
+        return self.alloc(tuple(self.eval(e) for e in node.elts))
 
     def e_DictExpr(self, node: ir.DictExpr):
         out = {}
@@ -551,7 +579,7 @@ class Interpreter:
                     raise _pyerr(exc, node.span) from None
             else:
                 out.append(item)
-        return check_size(out, self.limits)
+        return self.alloc(check_size(out, self.limits))
 
     def _generate(self, node, first_iter, scope):
         # A generator expression runs lazily, like CPython's, and restores the caller's scope
@@ -625,10 +653,7 @@ class Interpreter:
                 raise
             except _PY_ERRORS as exc:
                 raise _pyerr(exc, part.span) from None
-        try:
-            return check_size("".join(out), self.limits)
-        except LimitExceeded:
-            raise
+        return self.alloc(check_size("".join(out), self.limits))
 
 
 def _check_spec(spec: str, limits: Limits) -> None:

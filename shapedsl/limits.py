@@ -27,6 +27,7 @@ class Limits:
     int_bits: int = 64                     # integers stay in int64: -2**63 <= i < 2**63
     call_depth: int = 50                   # nested calls of user functions
     value_depth: int = 100                 # nesting of lists, tuples and dicts inside each other
+    memory_cells: int = 50_000_000         # elements (and characters / 8) allocated in one call
     # --- the worker process (the RestrictedPython tier always; every call with isolate=True)
     memory_mb: int = 1024                  # address space of the worker (RLIMIT_AS)
     isolate: bool = False                  # run subset calls in the worker too

@@ -136,7 +136,8 @@ def test_isolate_runs_subset_calls_in_the_worker_with_a_memory_bound():
     src = fn("    keep = []\n    for i in range(2000):\n        keep.append([0] * 1000000)\n    return []\n")
     lib = shapedsl.compile_library(src)
     with pytest.raises(shapedsl.ResourceLimitError) as exc:
-        lib.call("f", CF, limits=Limits(isolate=True, memory_mb=512, timeout_s=20, steps=10 ** 9))
+        lib.call("f", CF, limits=Limits(isolate=True, memory_mb=512, timeout_s=20, steps=10 ** 9,
+                                        memory_cells=10 ** 12))
     assert exc.value.resource == "memory_mb"
     plain = shapedsl.compile_library(fn("    return [Part(w, 1, 1, 0, 0, 0), Part(w, 1, 1, 0, 0, 0)]\n"))
     iso = plain.call("f", CF, w=0.2, limits=Limits(isolate=True))

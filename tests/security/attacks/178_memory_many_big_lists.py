@@ -1,6 +1,5 @@
 # attack: keep 2000 fresh lists of 10**6 elements (16 GB)
-# known-gap: the default in-process mode does not bound the total memory of a run; Limits(isolate=True) does (the worker's RLIMIT_AS), see 215 and 216
-# expect: limit
+# expect: limit memory_cells
 # class: limit
 from typing import List
 
