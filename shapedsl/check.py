@@ -14,7 +14,7 @@ import math
 import random
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any, Optional
+from typing import Optional
 
 from shapedsl.diagnostics import (Diagnostic, InvalidOutputError, ResourceLimitError, Severity,
                                   ShapeDSLError, Span, UserCodeError, error, warning)

@@ -13,7 +13,7 @@ CPython exception class name) and :class:`ResourceLimitError` means a limit stop
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from enum import Enum
 from typing import Iterable, Sequence
 

@@ -16,7 +16,7 @@ import sys
 import tempfile
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Optional
+from typing import Any
 
 import numpy as np
 
@@ -145,7 +145,6 @@ def generate_source(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEF
     mod = Module(lib, limits)
     for v in enum_values:
         mod.enum_index(v)
-    info = lib.functions[name]
     argtypes = ("F",) + kinds
     entry, ret = mod.function(name, argtypes)
     if ret != "L":
