@@ -14,7 +14,7 @@ def import_group():
 
 
 @import_group.command("partnet")
-@click.argument("records", type=click.Path(dir_okay=False))
+@click.argument("records", type=click.Path(exists=True, dir_okay=False))
 @click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False),
               help="Seed directory; shapes go to OUT/shapes/<id>.json.")
 @click.option("--id", "ids", multiple=True, help="A record id (repeatable), e.g. chair_2759.")
@@ -36,7 +36,7 @@ def import_partnet(records, out_dir, ids, ids_file, labels, category, max_parts,
 
 
 @import_group.command("hierarchy")
-@click.argument("files", nargs=-1, required=True, type=click.Path(dir_okay=False))
+@click.argument("files", nargs=-1, required=True, type=click.Path(exists=True, dir_okay=False))
 @click.option("--out", "out_dir", required=True, type=click.Path(file_okay=False))
 @click.option("--depth", default=None, type=click.IntRange(0), help="Take the nodes at this depth (default: the leaves).")
 @click.option("--max-parts", default=20, show_default=True, type=click.IntRange(1, 10_000))
