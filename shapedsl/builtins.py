@@ -92,8 +92,17 @@ def _sum(rt, args, kwargs):
         # CPython refuses str; lists and tuples it concatenates: do it item by item under the caps
         if isinstance(start, str):
             raise TypeError("sum() can't sum strings [use ''.join(seq) instead]")
+    items = list(iterate(rt, args[0]))
+    numbers = (int, bool, float)
+    if type(start) in numbers and all(type(v) in numbers for v in items):
+        if type(start) is float or any(type(v) is float for v in items):
+            return sum(items, start)        # CPython's own float summation (compensated on 3.12+)
+        total = start
+        for v in items:                     # ints: exact, and each partial sum kept to int64
+            total = check_int(total + v, rt.limits)
+        return total
     total = start
-    for item in iterate(rt, args[0]):
+    for item in items:
         if isinstance(total, (list, tuple)):
             rt.charge(len(total))      # list concatenation copies: O(n) each time
         total = total + item

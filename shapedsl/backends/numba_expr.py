@@ -298,6 +298,74 @@ class ExprGen:
                 self.scopes.remove(scope)
         return out, ("L" if t == "P" else ("A", t))
 
+    def _consume(self, name: str, gen: ir.Comprehension) -> tuple[str, str]:
+        """sum/min/max/any/all over a generator expression, as one loop (any/all stop early,
+        as CPython's do).  Charges what the interpreter charges: a step per item produced by
+        the generator, and one more per item the built-in consumes."""
+        if self.conditional:
+            raise Unsupported("generator expression inside a conditional expression", gen.span)
+        if len(gen.generators) != 1:
+            raise Unsupported("generator expression with several for clauses", gen.span)
+        clause = gen.generators[0]
+        acc, seen = self.fresh("acc"), self.fresh("seen")
+        init_at = len(self.lines)
+        self.emit(f"{acc} = 0")
+        self.emit(f"{seen} = False")
+        code, et = self.iteration(clause.iter, clause.span)
+        scope = _Scope(self.fresh("c"))
+        self.scopes.append(scope)
+        saved_indent = self.indent
+        try:
+            item = self.fresh("it")
+            self.emit(f"for {item} in {code}:")
+            self.indent += 1
+            self.emit("st[0] += 1")
+            self.emit("check_steps(st)")
+            self.store(clause.target, item, et)
+            for cond in clause.ifs:
+                self.emit(f"if not {self.test(cond)}:")
+                self.emit("    continue")
+            self.emit("st[0] += 1")           # the consuming built-in's own step for this item
+            if name in ("any", "all"):
+                t = self.test(gen.elt)
+                self.emit(f"if {'' if name == 'any' else 'not '}{t}:")
+                self.emit(f"    {seen} = True")
+                self.emit("    break")
+                self.indent = saved_indent
+                return (f"{seen}" if name == "any" else f"(not {seen})"), "b"
+            v, vt = self.expr(gen.elt)
+            if vt not in NUM:
+                raise Unsupported(f"{name}() of {vt} values", gen.span)
+            if name == "sum":
+                if vt not in ("i", "b") and sys.version_info >= (3, 12):
+                    raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", gen.span)
+                if vt in ("i", "b"):
+                    self.emit(f"{acc} = iadd({acc}, {conv(v, vt, 'i')})")
+                    rt = "i"
+                else:
+                    self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = 0.0")
+                    self.emit(f"{acc} = {acc} + {v}")
+                    rt = "n"                # an empty sum is the int 0
+            else:
+                rt = "i" if vt == "b" else vt
+                init = "0" if rt == "i" else "0.0"
+                self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = {init}")
+                cmp = ">" if name == "max" else "<"
+                val = conv(v, vt, rt) if vt != rt else v
+                tmp = self.fresh("v")
+                self.emit(f"{tmp} = {val}")
+                self.emit(f"if not {seen} or {tmp} {cmp} {acc}:")
+                self.emit(f"    {acc} = {tmp}")
+                self.emit(f"    {seen} = True")
+        finally:
+            self.indent = saved_indent
+            if scope in self.scopes:
+                self.scopes.remove(scope)
+        if name in ("min", "max"):
+            self.emit(f"if not {seen}:")
+            self.emit("    raise ValueError()")
+        return acc, rt
+
     def _range_args(self, it, span) -> list[str]:
         if not (isinstance(it, ir.Call) and isinstance(it.func, ir.Name) and it.func.id == "range"
                 and it.func.scope is Scope.BUILTIN and 1 <= len(it.args) <= 3 and not it.keywords):
@@ -360,6 +428,9 @@ class ExprGen:
 
     def _builtin(self, node, name: str) -> tuple[str, str]:
         args = node.args
+        if name in ("sum", "min", "max", "any", "all") and len(args) == 1 and not node.keywords \
+                and isinstance(args[0], ir.Comprehension) and args[0].kind is ir.CompKind.GEN:
+            return self._consume(name, args[0])
         if name == "Part":
             names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
             kws = [k for k in node.keywords if k.name == "name"]
