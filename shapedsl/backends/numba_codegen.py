@@ -95,12 +95,29 @@ class Module:
         self.done[key] = (ident, ret)
         return ident, ret
 
+    def nested(self, defn: ir.FunctionDef, argtypes: tuple, free: tuple[str, ...], freetypes: tuple,
+               span=None) -> tuple[str, str]:
+        """A helper defined inside a function: a function of its own whose extra parameters
+        carry the enclosing variables it reads, passed at call time (as a closure reads them)."""
+        key = ("nested", id(defn), argtypes, free, freetypes)
+        if key in self.done:
+            if self.done[key] is None:
+                raise Unsupported("recursion", span)
+            return self.done[key]
+        self.done[key] = None
+        ident, ret = FunctionGen(self, defn, argtypes, free, freetypes).generate()
+        self.done[key] = (ident, ret)
+        return ident, ret
+
 
 class FunctionGen(ExprGen):
     """Generates one specialised function: ``def <ident>(<args>, st)``; ``st`` = [steps, parts]."""
 
-    def __init__(self, mod: Module, defn: ir.FunctionDef, argtypes: tuple[str, ...]):
+    def __init__(self, mod: Module, defn: ir.FunctionDef, argtypes: tuple[str, ...],
+                 free: tuple[str, ...] = (), freetypes: tuple = ()):
         self.mod, self.defn, self.argtypes = mod, defn, argtypes
+        self.free, self.freetypes = free, freetypes
+        self.nested_defs: dict[str, ir.FunctionDef] = {}
         self.types: dict[str, str] = {}
         self.ret: Optional[str] = None
         self.lines: list[str] = []
@@ -118,6 +135,8 @@ class FunctionGen(ExprGen):
     def generate(self) -> tuple[str, str]:
         for p, t in zip(self.defn.params, self.argtypes):
             self.types[f"v:{p.name}"] = t
+        for name, t in zip(self.free, self.freetypes):
+            self.types[f"f:{name}"] = t
         for _ in range(8):                      # type inference to a fixed point
             before = (dict(self.types), self.ret)
             self._pass()
@@ -135,13 +154,16 @@ class FunctionGen(ExprGen):
             # a number: the execution fails either way
             self.emit("raise TypeError()")
         ident = self.mod.fresh("u_")
-        args = ", ".join(self.scopes[0].names[p.name] for p in self.defn.params)
+        args = ", ".join([self.scopes[-1].names[p.name] for p in self.defn.params] +
+                         [self.scopes[0].names[n] for n in self.free])
         head = f"@njit(cache=True)\ndef {ident}({args}{', ' if args else ''}st):\n"
         self.mod.chunks.append(head + "\n".join(self.lines) + "\n")
         return ident, self.ret or "N"
 
     def _pass(self) -> None:
-        self.lines, self.scopes, self.counter, self.indent = [], [self._func_scope()], 0, 1
+        self.lines, self.counter, self.indent = [], 0, 1
+        self.scopes = ([_Scope("f", {n: f"f_{k}" for k, n in enumerate(self.free)})] if self.free else []) + \
+            [self._func_scope()]
         self.emit("st[0] += 1")                 # the interpreter charges one step per call
         self.block(self.defn.body)
 
@@ -170,6 +192,18 @@ class FunctionGen(ExprGen):
 
     def s_Pass(self, st):
         pass
+
+    def s_FunctionDef(self, st):
+        # a nested helper: nothing runs here but the defaults (literals only) and the binding
+        if any(p.default is not None and not isinstance(p.default, ir.Const) for p in st.params):
+            raise Unsupported("nested function with computed defaults", st.span)
+        if any(isinstance(n, (ir.Comprehension, ir.FunctionDef)) for n in ir.walk(st.body)):
+            raise Unsupported("nested function with comprehensions or nested functions", st.span)
+        if len(self.scopes) != (2 if self.free else 1):
+            raise Unsupported("function defined inside a nested function", st.span)
+        self.nested_defs[st.name] = st
+        _, key = self.local(ir.Name(st.name, st.span, Scope.LOCAL, 0))
+        self.types[key] = join(self.types.get(key), ("FN", st.name))
 
     def s_Break(self, st):
         self.emit("break")

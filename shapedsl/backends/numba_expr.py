@@ -389,6 +389,8 @@ class ExprGen:
             raise Unsupported("call of a computed value", node.span)
         if f.scope is Scope.BUILTIN:
             return self._builtin(node, f.id)
+        if f.scope is Scope.LOCAL:
+            return self._nested_call(node, f)
         if f.scope is Scope.GLOBAL:
             value = self.mod.lib.state.globals.get(f.id)
             if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
@@ -516,7 +518,42 @@ class ExprGen:
             return f"plist_extend_charged({code}, {oc}, st)", "N"
         raise Unsupported(f"method .{f.attr} of {t}", node.span)
 
-    def _user_call(self, node, defn: ir.FunctionDef) -> tuple[str, str]:
+    def _nested_call(self, node, f: ir.Name) -> tuple[str, str]:
+        _, key = self.local(f)
+        t = self.types.get(key)
+        if not (isinstance(t, tuple) and t[0] == "FN" and f.depth == len(self.scopes) - self._fn_index() - 1):
+            raise Unsupported(f"call of the local value '{f.id}'", node.span)
+        defn = self.nested_defs.get(t[1])
+        if defn is None:
+            raise Unsupported(f"call of '{f.id}' before its definition", node.span)
+        free = tuple(sorted({n.id for n in ir.walk(defn.body) if isinstance(n, ir.Name)
+                             and n.scope is Scope.LOCAL and n.depth >= 1}))
+        if any(isinstance(n, ir.Name) and n.scope is Scope.LOCAL and n.depth > 1 for n in ir.walk(defn.body)):
+            raise Unsupported("nested function reading two scopes up", node.span)
+        fscope = self.scopes[self._fn_index()]
+        freecodes, freetypes = [], []
+        for name in free:
+            ftype = self.types.get(f"{fscope.prefix}:{name}")
+            if name in self.nested_defs or isinstance(ftype, tuple) and ftype[0] == "FN":
+                raise Unsupported("nested function calling another nested function", node.span)
+            if ftype is None:
+                if self.final:
+                    raise Unsupported(f"'{name}' may be read before it is assigned", node.span)
+                ftype = "i"
+            if name not in fscope.names:
+                fscope.names[name] = f"{fscope.prefix}_{len(fscope.names)}"
+            freecodes.append(fscope.names[name])
+            freetypes.append(ftype)
+        codes, types = self._bind_user(node, defn)
+        ident, ret = self.mod.nested(defn, tuple(types), free, tuple(freetypes), node.span)
+        args = codes + freecodes
+        return f"{ident}({', '.join(args)}{', ' if args else ''}st)", ret
+
+    def _fn_index(self) -> int:
+        """Index of this function's own scope in the scope stack (after a closure proxy)."""
+        return 1 if self.free else 0
+
+    def _bind_user(self, node, defn: ir.FunctionDef):
         params = defn.params
         if len(node.args) > len(params):
             raise Unsupported("too many arguments", node.span)
@@ -533,10 +570,12 @@ class ExprGen:
                 c, t = _lit(p.default.value), _num_type(p.default.value)
             else:
                 raise Unsupported(f"argument {p.name} of {defn.name}", node.span)
-            if t == "S":
-                t = "E"
             codes.append(c)
-            types.append(t)
+            types.append("E" if t == "S" else t)
+        return codes, types
+
+    def _user_call(self, node, defn: ir.FunctionDef) -> tuple[str, str]:
+        codes, types = self._bind_user(node, defn)
         ident, ret = self.mod.function(defn.name, tuple(types), node.span)
         return f"{ident}({', '.join(codes)}{', ' if codes else ''}st)", ret
 
