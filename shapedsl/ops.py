@@ -2,7 +2,8 @@
 
 Every backend reads :data:`OPS`: the reference interpreter calls :func:`apply` (CPython's own
 operator plus shapedsl's limits), constant folding in the lowering calls the same :func:`apply`,
-and code generators read ``OpSpec.template``.  An operator's meaning is never written twice.
+and the numba generator emits ``OpSpec.nb_int`` / ``OpSpec.nb_float`` (templates over the
+CPython-exact helpers of ``shapedsl.backends.nbrt``).  An operator's meaning lives in one row.
 """
 from __future__ import annotations
 
@@ -43,7 +44,8 @@ class OpSpec:
     op: Op
     arity: int
     py: Callable[..., Any]          # CPython's semantics
-    template: str                   # source form for code generators: {0}, {1} are operands
+    nb_int: str                     # numba source on int operands: {0}, {1} are the operands
+    nb_float: str                   # numba source when an operand is a float
     numeric_only: bool = False      # fast backends take it only on int/float/bool operands
     inplace: Callable[..., Any] | None = None   # `a op= b` (lists extend in place, as in CPython)
 
@@ -57,26 +59,29 @@ def _in(a, b):
 
 
 OPS: dict[Op, OpSpec] = {spec.op: spec for spec in (
-    OpSpec(Op.ADD, 2, operator.add, "({0} + {1})", False, operator.iadd),
-    OpSpec(Op.SUB, 2, operator.sub, "({0} - {1})", True, operator.isub),
-    OpSpec(Op.MUL, 2, operator.mul, "({0} * {1})", False, operator.imul),
-    OpSpec(Op.DIV, 2, operator.truediv, "({0} / {1})", True, operator.itruediv),
-    OpSpec(Op.FLOORDIV, 2, operator.floordiv, "({0} // {1})", True, operator.ifloordiv),
-    OpSpec(Op.MOD, 2, operator.mod, "({0} % {1})", True, operator.imod),
-    OpSpec(Op.POW, 2, operator.pow, "({0} ** {1})", True, operator.ipow),
-    OpSpec(Op.NEG, 1, operator.neg, "(-{0})", True),
-    OpSpec(Op.POS, 1, operator.pos, "(+{0})", True),
-    OpSpec(Op.NOT, 1, operator.not_, "(not {0})"),
-    OpSpec(Op.EQ, 2, operator.eq, "({0} == {1})"),
-    OpSpec(Op.NE, 2, operator.ne, "({0} != {1})"),
-    OpSpec(Op.LT, 2, operator.lt, "({0} < {1})"),
-    OpSpec(Op.LE, 2, operator.le, "({0} <= {1})"),
-    OpSpec(Op.GT, 2, operator.gt, "({0} > {1})"),
-    OpSpec(Op.GE, 2, operator.ge, "({0} >= {1})"),
-    OpSpec(Op.IN, 2, _in, "({0} in {1})"),
-    OpSpec(Op.NOT_IN, 2, _not_in, "({0} not in {1})"),
-    OpSpec(Op.IS, 2, operator.is_, "({0} is {1})"),
-    OpSpec(Op.IS_NOT, 2, operator.is_not, "({0} is not {1})"),
+    # op, arity, CPython's semantics, numba on ints (checked int64), numba on floats
+    OpSpec(Op.ADD, 2, operator.add, "iadd({0}, {1})", "({0} + {1})", False, operator.iadd),
+    OpSpec(Op.SUB, 2, operator.sub, "isub({0}, {1})", "({0} - {1})", True, operator.isub),
+    OpSpec(Op.MUL, 2, operator.mul, "imul({0}, {1})", "({0} * {1})", False, operator.imul),
+    OpSpec(Op.DIV, 2, operator.truediv, "truediv({0}, {1})", "truediv({0}, {1})", True, operator.itruediv),
+    OpSpec(Op.FLOORDIV, 2, operator.floordiv, "ifloordiv({0}, {1})", "ffloordiv({0}, {1})", True,
+           operator.ifloordiv),
+    OpSpec(Op.MOD, 2, operator.mod, "imod({0}, {1})", "fmod_py({0}, {1})", True, operator.imod),
+    # int ** int is an int for a non-negative exponent and a float otherwise: numba gets 'n'
+    OpSpec(Op.POW, 2, operator.pow, "pow_int({0}, {1})", "py_fpow({0}, {1})", True, operator.ipow),
+    OpSpec(Op.NEG, 1, operator.neg, "ineg({0})", "(-{0})", True),
+    OpSpec(Op.POS, 1, operator.pos, "{0}", "{0}", True),
+    OpSpec(Op.NOT, 1, operator.not_, "(not {0})", "(not {0})"),
+    OpSpec(Op.EQ, 2, operator.eq, "({0} == {1})", "({0} == {1})"),
+    OpSpec(Op.NE, 2, operator.ne, "({0} != {1})", "({0} != {1})"),
+    OpSpec(Op.LT, 2, operator.lt, "({0} < {1})", "({0} < {1})"),
+    OpSpec(Op.LE, 2, operator.le, "({0} <= {1})", "({0} <= {1})"),
+    OpSpec(Op.GT, 2, operator.gt, "({0} > {1})", "({0} > {1})"),
+    OpSpec(Op.GE, 2, operator.ge, "({0} >= {1})", "({0} >= {1})"),
+    OpSpec(Op.IN, 2, _in, "", ""),
+    OpSpec(Op.NOT_IN, 2, _not_in, "", ""),
+    OpSpec(Op.IS, 2, operator.is_, "", ""),
+    OpSpec(Op.IS_NOT, 2, operator.is_not, "", ""),
 )}
 
 BINARY_SYMBOLS = {"+": Op.ADD, "-": Op.SUB, "*": Op.MUL, "/": Op.DIV, "//": Op.FLOORDIV,

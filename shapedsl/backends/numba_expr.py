@@ -7,7 +7,7 @@ import sys
 
 from shapedsl import ir
 from shapedsl.ir import Scope
-from shapedsl.ops import Op
+from shapedsl.ops import OPS, Op
 from shapedsl.backends.numba_types import (EMPTY, NUM, Unsupported, _lit, _num_type, _Scope, conv, convert,
                                           elem_of, join, join_elem)
 
@@ -103,26 +103,14 @@ class ExprGen:
     def binop(self, op: Op, a, at, b, bt, span) -> tuple[str, str]:
         if at not in NUM or bt not in NUM:
             raise Unsupported(f"operator {op.value} on {at} and {bt}", span)
-        ints = at in ("i", "b") and bt in ("i", "b")
-        if ints:
-            a, b = conv(a, at, "i"), conv(b, bt, "i")
-            if op is Op.POW:
-                return f"pow_int({a}, {b})", "n"
-            fn = {Op.ADD: "iadd", Op.SUB: "isub", Op.MUL: "imul", Op.FLOORDIV: "ifloordiv",
-                  Op.MOD: "imod", Op.DIV: "truediv"}[op]
-            return f"{fn}({a}, {b})", ("f" if op is Op.DIV else "i")
+        spec = OPS[op]
+        if at in ("i", "b") and bt in ("i", "b"):
+            code = spec.nb_int.format(conv(a, at, "i"), conv(b, bt, "i"))
+            return code, {Op.DIV: "f", Op.POW: "n"}.get(op, "i")
         rt = "f" if "f" in (at, bt) else "n"
-        a, b = conv(a, at, "f") if at in ("i", "b") else a, conv(b, bt, "f") if bt in ("i", "b") else b
-        if op is Op.POW:
-            return f"py_fpow({a}, {b})", ("n" if rt == "n" else "f")
-        if op is Op.DIV:
-            return f"truediv({a}, {b})", "f"
-        if op is Op.FLOORDIV:
-            return f"ffloordiv({a}, {b})", rt
-        if op is Op.MOD:
-            return f"fmod_py({a}, {b})", rt
-        sym = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*"}[op]
-        return f"({a} {sym} {b})", rt
+        a = conv(a, at, "f") if at in ("i", "b") else a
+        b = conv(b, bt, "f") if bt in ("i", "b") else b
+        return spec.nb_float.format(a, b), ("f" if op is Op.DIV else rt)
 
     def e_UnaryOp(self, node):
         if node.op is Op.NOT:
@@ -130,11 +118,10 @@ class ExprGen:
         code, t = self.expr(node.operand)
         if t not in NUM:
             raise Unsupported("unary operator on a non-number", node.span)
-        if node.op is Op.POS:
-            return conv(code, t, "i") if t == "b" else code, ("i" if t == "b" else t)
+        spec = OPS[node.op]
         if t in ("i", "b"):
-            return f"ineg({conv(code, t, 'i')})", "i"
-        return f"(-{code})", t
+            return spec.nb_int.format(conv(code, t, "i")), "i"
+        return spec.nb_float.format(code), t
 
     def e_Compare(self, node):
         parts = []
