@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from typing import Any, Callable
 
 from shapedsl.ops import LimitExceeded, check_int, check_size
-from shapedsl.values import CoordFrame, Part, is_number
+from shapedsl.values import CoordFrame, Part
 
 
 @dataclass(frozen=True)
@@ -216,9 +216,6 @@ def _dict(rt, args, kwargs):
     return check_size(dict(*args, **kwargs), rt.limits)
 
 
-_TYPE_OF = {}
-
-
 def _isinstance(rt, args, kwargs):
     _only(kwargs, (), "isinstance")
     if len(args) != 2:
@@ -240,13 +237,6 @@ def _print(rt, args, kwargs):
         if isinstance(a, (list, tuple, dict)):
             rt.charge(len(a))
     return None
-
-
-def _numbers(name, args):
-    for a in args:
-        if not is_number(a) and type(a) is not bool:
-            # CPython's reference classes accept anything; shapedsl insists on numbers early.
-            raise TypeError(f"{name}() argument must be a number, not '{type(a).__name__}'")
 
 
 _PART_ARGS = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")

@@ -202,6 +202,7 @@ class BuildResult:
     imported: dict[str, "Library"] = field(default_factory=dict)
     defs: dict[str, tuple[int, int]] = field(default_factory=dict)   # top-level def -> line range
     python: Optional[set[str]] = None      # functions in the RestrictedPython tier (see tiers.py)
+    search_dirs: tuple = ()                 # where its `from library import ...` was resolved
 
 
 def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMITS,
@@ -229,7 +230,8 @@ def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMI
         module, low_diags = lower_module(tree, filename, text, limits, resolve if search_dirs else None)
     except CompileError as exc:
         return BuildResult(None, diags + list(exc.diagnostics))
-    return BuildResult(module, diags + low_diags, text, imported, tiers.top_level_defs(tree))
+    return BuildResult(module, diags + low_diags, text, imported, tiers.top_level_defs(tree),
+                       search_dirs=tuple(search_dirs))
 
 
 def apply_python_tier(built: BuildResult) -> BuildResult:
@@ -279,7 +281,7 @@ class Library:
                     for n in names:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
-        self.search_dirs = tuple(built.imported and () or ())
+        self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
         extra: list[Diagnostic] = []
@@ -311,7 +313,7 @@ class Library:
             return client.call(tiers.PYTHON if name in self.python else tiers.SUBSET, self.source,
                                self.filename, name, [copy_in(a) for a in args],
                                {k: copy_in(v) for k, v in kwargs.items()}, 0 if seed is None else seed,
-                               limits)
+                               limits, self.search_dirs)
         fn = self.state.globals[name]
         interp = Interpreter(limits, seed=seed)
         saved = self._snapshot()

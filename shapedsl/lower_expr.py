@@ -285,7 +285,7 @@ class ExprLowerer:
             raise self.unsupported(node, f"calling {func.id} outside 'raise'")
         if isinstance(func, ir.Name) and func.scope is Scope.GLOBAL and func.id in self.signatures:
             self._check_arity(func.id, len(args), keywords, node)
-        return self._fold_call(ir.Call(func, tuple(args), tuple(keywords), self.span(node)))
+        return ir.Call(func, tuple(args), tuple(keywords), self.span(node))
 
     def _check_arity(self, name: str, n_pos: int, keywords, node) -> None:
         params, required = self.signatures[name]
@@ -300,9 +300,6 @@ class ExprLowerer:
         if missing:
             raise self.err("SD302", node, f"{name}() missing required argument{'s' if len(missing) > 1 else ''}: "
                            + ", ".join(f"'{m}'" for m in missing))
-
-    def _fold_call(self, call: ir.Call):
-        return call
 
     def _e_getattr(self, node):
         return self._attribute(node, as_call=False)

@@ -46,7 +46,6 @@ class OpSpec:
     py: Callable[..., Any]          # CPython's semantics
     nb_int: str                     # numba source on int operands: {0}, {1} are the operands
     nb_float: str                   # numba source when an operand is a float
-    numeric_only: bool = False      # fast backends take it only on int/float/bool operands
     inplace: Callable[..., Any] | None = None   # `a op= b` (lists extend in place, as in CPython)
 
 
@@ -60,17 +59,17 @@ def _in(a, b):
 
 OPS: dict[Op, OpSpec] = {spec.op: spec for spec in (
     # op, arity, CPython's semantics, numba on ints (checked int64), numba on floats
-    OpSpec(Op.ADD, 2, operator.add, "iadd({0}, {1})", "({0} + {1})", False, operator.iadd),
-    OpSpec(Op.SUB, 2, operator.sub, "isub({0}, {1})", "({0} - {1})", True, operator.isub),
-    OpSpec(Op.MUL, 2, operator.mul, "imul({0}, {1})", "({0} * {1})", False, operator.imul),
-    OpSpec(Op.DIV, 2, operator.truediv, "truediv({0}, {1})", "truediv({0}, {1})", True, operator.itruediv),
-    OpSpec(Op.FLOORDIV, 2, operator.floordiv, "ifloordiv({0}, {1})", "ffloordiv({0}, {1})", True,
+    OpSpec(Op.ADD, 2, operator.add, "iadd({0}, {1})", "({0} + {1})", operator.iadd),
+    OpSpec(Op.SUB, 2, operator.sub, "isub({0}, {1})", "({0} - {1})", operator.isub),
+    OpSpec(Op.MUL, 2, operator.mul, "imul({0}, {1})", "({0} * {1})", operator.imul),
+    OpSpec(Op.DIV, 2, operator.truediv, "truediv({0}, {1})", "truediv({0}, {1})", operator.itruediv),
+    OpSpec(Op.FLOORDIV, 2, operator.floordiv, "ifloordiv({0}, {1})", "ffloordiv({0}, {1})",
            operator.ifloordiv),
-    OpSpec(Op.MOD, 2, operator.mod, "imod({0}, {1})", "fmod_py({0}, {1})", True, operator.imod),
+    OpSpec(Op.MOD, 2, operator.mod, "imod({0}, {1})", "fmod_py({0}, {1})", operator.imod),
     # int ** int is an int for a non-negative exponent and a float otherwise: numba gets 'n'
-    OpSpec(Op.POW, 2, operator.pow, "pow_int({0}, {1})", "py_fpow({0}, {1})", True, operator.ipow),
-    OpSpec(Op.NEG, 1, operator.neg, "ineg({0})", "(-{0})", True),
-    OpSpec(Op.POS, 1, operator.pos, "{0}", "{0}", True),
+    OpSpec(Op.POW, 2, operator.pow, "pow_int({0}, {1})", "py_fpow({0}, {1})", operator.ipow),
+    OpSpec(Op.NEG, 1, operator.neg, "ineg({0})", "(-{0})"),
+    OpSpec(Op.POS, 1, operator.pos, "{0}", "{0}"),
     OpSpec(Op.NOT, 1, operator.not_, "(not {0})", "(not {0})"),
     OpSpec(Op.EQ, 2, operator.eq, "({0} == {1})", "({0} == {1})"),
     OpSpec(Op.NE, 2, operator.ne, "({0} != {1})", "({0} != {1})"),

@@ -19,11 +19,6 @@ INT_MIN = -9223372036854775808
 
 
 @njit(cache=True)
-def fail_value():
-    raise ValueError("math domain error")
-
-
-@njit(cache=True)
 def py_sqrt(x):
     if x < 0.0:
         raise ValueError("math domain error")

@@ -99,7 +99,8 @@ def call(mode: str, source: str, filename: str, function: str, args: list, kwarg
     worker = _WORKERS.setdefault(limits.memory_mb, Worker(limits.memory_mb))
     wire_args = [{"frame": list(a.as_tuple())} if isinstance(a, CoordFrame) else a for a in args]
     req = {"mode": mode, "source": source, "filename": filename, "function": function,
-           "args": wire_args, "kwargs": kwargs, "seed": seed, "search_dirs": [str(d) for d in search_dirs],
+           "args": wire_args, "kwargs": kwargs, "seed": seed,
+           "search_dirs": [os.path.abspath(str(d)) for d in search_dirs],
            "limits": {k: getattr(limits, k) for k in limits.__dataclass_fields__}}
     ans = worker.request(req, limits.timeout_s)
     if ans.get("ok"):

@@ -161,3 +161,11 @@ def test_check_reports_the_tier(tmp_path):
     assert [(f.name, f.tier) for f in report.functions] == [("legs", "python")]
     assert report.errors == 0
     assert check_file(str(path), probes=2).errors > 0
+
+
+def test_isolated_program_resolves_its_library():
+    from pathlib import Path
+    prog = shapedsl.load_program(Path(__file__).resolve().parents[2] / "examples/lamp/programs/lamp_a02.py")
+    here = [p.as_tuple() for p in prog.execute()]
+    there = [p.as_tuple() for p in prog.execute(limits=Limits(isolate=True))]
+    assert here == there and len(here) > 2
