@@ -94,7 +94,8 @@ def test_load_library_from_a_path():
     lib = load_library(CHAIR / "library.py")
     assert lib.filename == str(CHAIR / "library.py")
     assert {"four_leg_base", "sled_base", "seat"} <= set(lib.functions)
-    assert set(lib.library_functions) == set(lib.functions)
+    assert set(lib.library_functions) == set(lib.functions) - {"sample_shape"}
+    assert lib.functions["sample_shape"].kind == "sampler"
     assert load_library(str(CHAIR / "library.py")) is not None
 
 

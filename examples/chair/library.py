@@ -1,6 +1,7 @@
 """Reference chair library (shapedsl example): one correct implementation of every interface function."""
 from typing import List
 import math
+import random
 
 
 def four_leg_base(CF: CoordFrame, leg_width: float = 0.08, leg_depth: float = 0.08,
@@ -343,3 +344,41 @@ def armrests(CF: CoordFrame, arm_width: float = 0.15, style: str = "post",
             parts.append(make_part(f"arm_support_back_{side}", 0.6 * aw, support_h, sd, x, support_y,
                                    CF.z_pos - CF.depth / 2 + sd / 2))
     return parts
+
+
+def sample_shape(G_CF: CoordFrame) -> List[Part]:
+    """Samples a random chair filling G_CF: a base, a seat, a back and sometimes armrests
+    (for training recognition networks on synthetic programs)."""
+    bottom = G_CF.y_pos - G_CF.height / 2
+    back_d = random.uniform(0.08, 0.18) * G_CF.depth
+    base_h = random.uniform(0.38, 0.5) * G_CF.height
+    seat_h = random.uniform(0.05, 0.1) * G_CF.height
+    back_h = G_CF.height - base_h - seat_h
+    front_d = G_CF.depth - back_d
+    seat_z = G_CF.z_pos + G_CF.depth / 2 - front_d / 2
+    base_cf = CoordFrame(G_CF.width, base_h, G_CF.depth, G_CF.x_pos, bottom + base_h / 2, G_CF.z_pos)
+    seat_cf = CoordFrame(G_CF.width, seat_h, G_CF.depth, G_CF.x_pos, bottom + base_h + seat_h / 2, G_CF.z_pos)
+    back_cf = CoordFrame(G_CF.width, back_h, back_d, G_CF.x_pos, bottom + base_h + seat_h + back_h / 2,
+                         G_CF.z_pos - G_CF.depth / 2 + back_d / 2)
+    kind = random.choice(["four_leg", "four_leg", "sled", "pedestal"])
+    if kind == "four_leg":
+        parts = four_leg_base(base_cf, leg_width=random.uniform(0.05, 0.12), leg_depth=random.uniform(0.05, 0.12),
+                              stretcher_style=random.choice(["none", "side", "h", "box"]))
+    elif kind == "sled":
+        parts = sled_base(base_cf, runner_height=random.uniform(0.05, 0.15), has_top_rails=random.random() < 0.5)
+    else:
+        parts = pedestal_base(base_cf, base_style=random.choice(["star", "disc"]), num_legs=random.randint(4, 5))
+    parts = parts + seat(seat_cf, support_style="slab")
+    back = random.choice(["ladder", "slats", "panel"])
+    if back == "ladder":
+        parts = parts + ladder_back(back_cf, num_rungs=random.randint(2, 5))
+    elif back == "slats":
+        parts = parts + slat_back(back_cf, num_slats=random.randint(3, 6))
+    else:
+        parts = parts + panel_back_with_frame(back_cf)
+    if random.random() < 0.3:
+        arm_cf = CoordFrame(G_CF.width, back_h * 0.4, front_d, G_CF.x_pos,
+                            bottom + base_h + seat_h + back_h * 0.2, seat_z)
+        parts = parts + armrests(arm_cf)
+    return parts
+
