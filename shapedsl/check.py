@@ -250,10 +250,10 @@ class _Prober:
             elif p.options:
                 out[p.name] = self.rng.choice(p.options)
             elif p.type is T.INT or type(d) is int:
-                lo, hi = (int(math.ceil(p.range[0])), int(math.floor(p.range[1]))) if p.range else (max(1, d - 2), d + 2)
+                lo, hi = _int_range(p)
                 out[p.name] = self.rng.randint(lo, max(lo, hi))
             elif p.type is T.FLOAT or type(d) is float:
-                lo, hi = p.range if p.range else ((d * 0.5, d * 1.5) if d else (0.0, 1.0))
+                lo, hi = _float_range(p)
                 out[p.name] = self.rng.uniform(min(lo, hi), max(lo, hi))
             else:
                 out[p.name] = d
@@ -266,10 +266,10 @@ class _Prober:
         if p.options:
             return [o for o in p.options if o != d]
         if type(d) is int:
-            lo, hi = (int(math.ceil(p.range[0])), int(math.floor(p.range[1]))) if p.range else (max(1, d - 2), d + 2)
+            lo, hi = _int_range(p)
             return [v for v in sorted({lo, hi, d + 1, d - 1}) if lo <= v <= hi and v != d]
         if type(d) is float:
-            lo, hi = p.range if p.range else ((d * 0.5, d * 1.5) if d else (0.0, 1.0))
+            lo, hi = _float_range(p)
             return [v for v in (lo + (hi - lo) * 0.25, lo + (hi - lo) * 0.75) if v != d]
         return []
 
@@ -321,7 +321,7 @@ class _Prober:
             self.report("SD501", f"{name}({args}): the parts' bounding box {_fmt(bb)} differs from the frame {_fmt(cf)}",
                         )
         for i, p in enumerate(parts):
-            plo, phi = bounding_frame([p]).min_corner, bounding_frame([p]).max_corner
+            plo, phi = _corners(p)
             if any(a < b - TOL * scale for a, b in zip(plo, lo)) or any(a > b + TOL * scale for a, b in zip(phi, hi)):
                 self.report("SD502", f"{name}({args}): part {i}{' (' + p.name + ')' if p.name else ''} lies outside the frame")
                 break
@@ -345,6 +345,26 @@ class _Prober:
                 self.found[f"SD504:{p.name}"] = d
 
 
+def _int_range(p: ParamInfo) -> tuple[int, int]:
+    """The documented range of an int parameter, or a small one around its default."""
+    if p.range:
+        return int(math.ceil(p.range[0])), int(math.floor(p.range[1]))
+    return max(1, p.default - 2), p.default + 2
+
+
+def _float_range(p: ParamInfo) -> tuple[float, float]:
+    """The documented range of a float parameter, or half to one and a half times its default."""
+    if p.range:
+        return p.range
+    return (p.default * 0.5, p.default * 1.5) if p.default else (0.0, 1.0)
+
+
+def _corners(p: Part) -> tuple[tuple, tuple]:
+    lo = tuple(c - s / 2 for c, s in zip(p.position, p.dimensions))
+    hi = tuple(c + s / 2 for c, s in zip(p.position, p.dimensions))
+    return lo, hi
+
+
 def _fmt(cf: CoordFrame) -> str:
     return "(" + ", ".join(f"{v:.4g}" for v in cf.as_tuple()) + ")"
 
@@ -358,7 +378,7 @@ def _components(parts: list[Part], tol: float) -> int:
             parent[i] = parent[parent[i]]
             i = parent[i]
         return i
-    boxes = [(bounding_frame([p]).min_corner, bounding_frame([p]).max_corner) for p in parts]
+    boxes = [_corners(p) for p in parts]
     for i in range(n):
         for j in range(i + 1, n):
             (alo, ahi), (blo, bhi) = boxes[i], boxes[j]

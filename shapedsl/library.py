@@ -281,6 +281,7 @@ class Library:
                     for n in names:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
+        self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
@@ -324,10 +325,16 @@ class Library:
         return copy_out(result, f"{name}()")
 
     def _snapshot(self):
-        mutable = {k: copy_in(v) for k, v in self.state.globals.items() if isinstance(v, (list, dict))}
-        defaults = [(f, tuple(copy_in(d) for d in f.defaults)) for f in self.state.globals.values()
-                    if isinstance(f, UserFunction) and any(isinstance(d, (list, dict)) for d in f.defaults)]
-        return mutable, defaults
+        # which globals and defaults are mutable is fixed at load (only module-level code binds
+        # globals), so the common case, none, costs nothing per call
+        if self._mutable is None:
+            g = self.state.globals
+            self._mutable = ([k for k, v in g.items() if isinstance(v, (list, dict))],
+                             [f for f in g.values() if isinstance(f, UserFunction)
+                              and any(isinstance(d, (list, dict)) for d in f.defaults)])
+        names, fns = self._mutable
+        return ({k: copy_in(self.state.globals[k]) for k in names},
+                [(f, tuple(copy_in(d) for d in f.defaults)) for f in fns])
 
     def _restore(self, saved) -> None:
         mutable, defaults = saved
