@@ -30,7 +30,51 @@ def _sources(exc: ShapeDSLError) -> dict[str, str]:
     return out
 
 
+# Commands whose modules import heavy optional dependencies (openai, torch) are loaded only
+# when they run, so `shapedsl check` starts fast and a missing extra fails with a hint.
+_LAZY_COMMANDS = {
+    "design": ("shapedsl.llm.commands", "design", "llm",
+               "Run ShapeLib's LLM stages (a)-(c) and the sampler against a model endpoint."),
+    "sampler-report": ("shapedsl.llm.commands", "sampler_report", "llm",
+                       "Print the coverage report of a sampler over a library."),
+    "train": ("shapedsl.trainer.commands", "train", "trainer", "Train a recognition network on sampled programs."),
+    "infer": ("shapedsl.trainer.commands", "infer", "trainer", "Infer programs for shapes with a trained network."),
+    "eval": ("shapedsl.evaluate.commands", "eval_command", "trainer",
+             "Score a library and network on held-out shapes (the paper's Tables 1 and 3)."),
+}
+
+
 class _Group(click.Group):
+    def list_commands(self, ctx):
+        return sorted(set(super().list_commands(ctx)) | set(_LAZY_COMMANDS))
+
+    def get_command(self, ctx, name):
+        command = super().get_command(ctx, name)
+        if command is not None or name not in _LAZY_COMMANDS:
+            return command
+        module, attr, extra, _ = _LAZY_COMMANDS[name]
+        import importlib
+        try:
+            command = getattr(importlib.import_module(module), attr)
+        except ImportError as exc:
+            _fail(f"'{name}' needs the '{extra}' extra ({exc}); install it with: pip install 'shapedsl[{extra}]'")
+        self.add_command(command, name)
+        return command
+
+    def format_commands(self, ctx, formatter):
+        """The listing in --help names the lazy commands without importing them."""
+        rows = []
+        for name in self.list_commands(ctx):
+            if name in _LAZY_COMMANDS and name not in self.commands:
+                rows.append((name, _LAZY_COMMANDS[name][3]))
+            else:
+                command = self.get_command(ctx, name)
+                if command is not None and not command.hidden:
+                    rows.append((name, command.get_short_help_str(formatter.width - 6 - max(map(len, self.list_commands(ctx))))))
+        if rows:
+            with formatter.section("Commands"):
+                formatter.write_dl(rows)
+
     def invoke(self, ctx):
         try:
             return super().invoke(ctx)

@@ -1,0 +1,1 @@
+"""The recognition networks (ShapeLib section 5): see trainer/README.md."""
