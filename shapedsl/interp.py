@@ -89,6 +89,7 @@ class Interpreter:
         self.env: Optional[Env] = None
         self.globals: dict = {}
         self.origin: Optional[str] = None
+        self.trace: Optional[list] = None     # (function, bound arguments, result) of outermost library calls
         self.span: Optional[Span] = None      # the statement running; None before the first
         self.retval: Any = None
 
@@ -211,12 +212,18 @@ class Interpreter:
             raise LimitExceeded("call_depth", f"more than {self.limits.call_depth} nested calls")
         self.charge()
         saved = (self.env, self.globals, self.origin)
+        traced = self.trace is not None and self.origin is None and fn.is_library
+        if traced:
+            args_in = dict(bound)
         self.env, self.globals = Env(bound, fn.env), fn.module.globals
         if self.origin is None and fn.is_library:
             self.origin = d.name
         try:
             signal = self.exec_block(d.body)
-            return self.retval if signal is _RETURN else None
+            result = self.retval if signal is _RETURN else None
+            if traced:     # a sampler's call of a library function: what a program is made of
+                self.trace.append((d.name, args_in, result))
+            return result
         finally:
             self.depth -= 1
             self.env, self.globals, self.origin = saved

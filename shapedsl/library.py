@@ -315,14 +315,41 @@ class Library:
                                self.filename, name, [copy_in(a) for a in args],
                                {k: copy_in(v) for k, v in kwargs.items()}, 0 if seed is None else seed,
                                limits, self.search_dirs)
+        return copy_out(self._run(name, args, kwargs, seed, limits, None), f"{name}()")
+
+    def _run(self, name: str, args, kwargs, seed, limits: Limits, trace: Optional[list]):
         fn = self.state.globals[name]
         interp = Interpreter(limits, seed=seed)
+        interp.trace = trace
         saved = self._snapshot()
         try:
-            result = interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
+            return interp.run(fn, [copy_in(a) for a in args], {k: copy_in(v) for k, v in kwargs.items()}, name)
         finally:
             self._restore(saved)       # every call starts from the module as it was loaded
-        return copy_out(result, f"{name}()")
+
+    def call_traced(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
+                    **kwargs):
+        """Like :meth:`call`, and also the library calls it made: ``(parts, calls)``, where
+        ``calls`` is a tuple of :class:`shapedsl.sampling.Call` (outermost library calls only)."""
+        from shapedsl.sampling import calls_from_trace
+        info = self.functions.get(name)
+        if info is None:
+            return self.call_raw(name)  # raises the "no function" error
+        limits = limits or self.limits
+        if name in self.python or limits.isolate:
+            raise ShapeDSLError(f"{name}() runs in the worker process, which cannot trace its calls")
+        call_args = [to_frame(cf)] + list(args) if cf is not None else list(args)
+        trace: list = []
+        result = copy_out(self._run(name, call_args, kwargs, seed, limits, trace), f"{name}()")
+        parts = validate_parts(result, f"{name}()", info.span, limits)
+        return parts, calls_from_trace(self, [(n, copy_out(b, f"{n}()"), copy_out(r, f"{n}()"))
+                                              for n, b, r in trace])
+
+    def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None):
+        """Yield ``n`` executed programs of ``sampler`` (:class:`shapedsl.sampling.SampledProgram`):
+        seeds ``seed, seed + 1, ...``; seeds whose run raises are skipped."""
+        from shapedsl.sampling import sample
+        return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame))
 
     def _snapshot(self):
         # which globals and defaults are mutable is fixed at load (only module-level code binds

@@ -1,0 +1,68 @@
+"""Executed programs drawn from a library's sampler: the data the recognition networks learn from.
+
+A sampler (``sample_shape(CF)``) calls library functions; each outermost call becomes one
+:class:`Call` (the function, its frame, every parameter value including defaults, and the parts
+it returned), and the sampler's own result is the shape.  ``Library.sample`` yields these.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Iterator, Optional
+
+from shapedsl.values import CoordFrame, Part
+
+if TYPE_CHECKING:  # pragma: no cover
+    from shapedsl.library import Library
+
+
+@dataclass(frozen=True)
+class Call:
+    """One call of a library function made by a sampler or program."""
+    function: str
+    frame: CoordFrame
+    params: dict            # parameter name -> value (defaults filled in), in signature order
+    parts: tuple            # the parts this call returned (Part values)
+
+
+@dataclass(frozen=True)
+class SampledProgram:
+    """One executed sampler run: the seed that reproduces it, the calls it made, its parts."""
+    seed: int
+    calls: tuple            # of Call, in execution order
+    parts: tuple            # the sampler's result (validated Part values)
+
+
+def calls_from_trace(lib: "Library", trace: list) -> tuple:
+    calls = []
+    for name, bound, result in trace:
+        info = lib.functions[name]
+        frame_param = info.signature.frame_param
+        frame = bound.get(frame_param.name) if frame_param is not None else None
+        params = {p.name: bound[p.name] for p in info.signature.shape_params if p.name in bound}
+        parts = tuple(p for p in (result if isinstance(result, list) else ()) if isinstance(p, Part))
+        calls.append(Call(name, frame, params, parts))
+    return tuple(calls)
+
+
+def sample(lib: "Library", n: int, seed: int = 0, sampler: str = "sample_shape",
+           frame: Optional[CoordFrame] = None, skip_errors: bool = True) -> Iterator[SampledProgram]:
+    """Yield ``n`` executed programs from ``sampler``, seeds ``seed, seed + 1, ...``.
+
+    A run that raises (a sampler bug on some seed) is skipped when ``skip_errors`` and does not
+    count towards ``n``; at most ``10 * n + 100`` seeds are tried, so a sampler that always
+    fails ends the iteration instead of looping forever.
+    """
+    from shapedsl.diagnostics import ShapeDSLError
+    frame = frame if frame is not None else CoordFrame(1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+    made, s = 0, seed
+    while made < n and s < seed + 10 * n + 100:
+        try:
+            parts, calls = lib.call_traced(sampler, frame, seed=s)
+        except ShapeDSLError:
+            if not skip_errors:
+                raise
+            s += 1
+            continue
+        yield SampledProgram(s, calls, tuple(parts))
+        made += 1
+        s += 1
