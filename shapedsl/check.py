@@ -10,7 +10,7 @@ output, and every parameter changes the output for some value.  The result is a
 """
 from __future__ import annotations
 
-import math
+import dataclasses
 import random
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -18,15 +18,22 @@ from typing import Optional
 
 from shapedsl.diagnostics import (Diagnostic, InvalidOutputError, ResourceLimitError, Severity,
                                   ShapeDSLError, Span, UserCodeError, error, warning)
+from shapedsl import ir, tiers
+from shapedsl import probe_values as PV
 from shapedsl.ir import T
 from shapedsl.library import (FunctionInfo, Library, ParamInfo, apply_python_tier, build_module, read_file,
                               search_dirs_for)
+from shapedsl.lower import blocks_loading
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.values import CoordFrame, Part, bounding_frame
 
 REPORT_VERSION = 1
 PROBE_FRAMES = (CoordFrame(1.0, 0.8, 0.6, 0.1, -0.2, 0.05), CoordFrame(0.5, 1.2, 0.9, -0.3, 0.4, 0.0))
 TOL = 1e-6
+# Each probe's budget: the corpus and example functions take at most a few hundred steps per
+# call, so a probe that needs more than this is stuck (a `while True`); after the first such
+# probe no more are run, and `check` of the file stays within about a second.
+PROBE_STEPS, PROBE_SECONDS = 250_000, 1.0
 
 
 @dataclass
@@ -36,10 +43,23 @@ class FunctionReport:
     tier: str = "subset"
     probes_run: int = 0
     probes_failed: int = 0
+    sources: dict[str, str] = field(default_factory=dict)   # parameter -> where its probe values came from
+    skipped: Optional[str] = None                           # why it was not run, if it was not
 
     def to_json(self) -> dict:
         return {"name": self.name, "kind": self.kind, "tier": self.tier,
-                "probes_run": self.probes_run, "probes_failed": self.probes_failed}
+                "probes_run": self.probes_run, "probes_failed": self.probes_failed,
+                "value_sources": dict(self.sources), "skipped": self.skipped}
+
+    def describe(self) -> str:
+        text = f"{self.name} [{self.kind}, {self.tier}"
+        if self.probes_run:
+            text += f", {self.probes_run} probes"
+        if self.sources:
+            text += "; values: " + ", ".join(f"{n} from {s}" for n, s in self.sources.items())
+        if self.skipped:
+            text += f"; {self.skipped}"
+        return text + "]"
 
 
 @dataclass
@@ -85,7 +105,7 @@ class CheckReport:
         for f in self.files:
             for d in sorted(f.diagnostics, key=lambda d: (d.span.line, d.span.col, d.code)):
                 out.append(d.render(f.source))
-            funcs = ", ".join(f"{fr.name} [{fr.kind}, {fr.tier}]" for fr in f.functions)
+            funcs = ", ".join(fr.describe() for fr in f.functions)
             status = "ok" if not f.errors else f"{f.errors} error(s)"
             out.append(f"{f.path}: {status}, {f.warnings} warning(s)" + (f"; functions: {funcs}" if funcs else ""))
         return "\n".join(out)
@@ -109,13 +129,19 @@ def check_file(path: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS, seed
 
 def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limits = DEFAULT_LIMITS,
                  seed: int = 0, search_dirs: tuple = (), allow_python: bool = False) -> FileReport:
+    """Every problem of every function in one run: one function's static or doc-string error
+    never hides another function's diagnostics or switches off its probes."""
     built = build_module(data, filename, limits, tuple(Path(d) for d in search_dirs))
     if allow_python:
         built = apply_python_tier(built)
     shown = built.source or (data if isinstance(data, str) else data.decode("utf-8", "replace"))
     shown = shown.lstrip("\ufeff").replace("\r\n", "\n")
     report = FileReport(filename, shown, list(built.diagnostics))
-    if built.module is None or report.errors:
+    if built.module is None:
+        return report
+    blocking = [d for d in built.diagnostics if blocks_loading(d)]
+    broken = tiers.python_functions(blocking, built.defs, built.module) if blocking else set()
+    if broken is None:                     # an error outside every function: the file does not load
         return report
     try:
         lib = Library(built, filename, limits)
@@ -126,15 +152,25 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
     for name, info in lib.functions.items():
         fr = FunctionReport(name, info.kind, info.tier)
         report.functions.append(fr)
+        if info.kind == "library":
+            report.diagnostics.extend(_doc_checks(info, lib.source))
+        if name in broken:
+            fr.skipped = "not run: it (or a function it calls) has errors"
+            continue
         if info.kind == "program" and not info.signature.params:
             report.diagnostics.extend(_run_program(lib, info, fr))
         if info.kind == "library":
-            report.diagnostics.extend(_doc_checks(info, lib.source))
             if info.is_stub and info.tier == "subset":
                 fr.kind = "interface"
                 continue
-            if not any(d.is_error and d.code in ("SD405",) and d.span.file == filename for d in report.diagnostics):
-                report.diagnostics.extend(_Prober(lib, info, fr, probes, seed).run())
+            report.diagnostics.extend(_Prober(lib, info, fr, probes, seed).run())
+    if not report.errors and not any(f.kind in ("library", "interface", "sampler", "program") for f in report.functions):
+        # a file given to check is meant to be a library (or a program): one with nothing to
+        # check is an error, unless it already has errors (which may be why nothing is there)
+        report.diagnostics.append(error(
+            "SD407", Span(filename, 1, 1, 1, 2), "no library function in this file",
+            "a library function is a public top-level def whose first parameter is annotated CoordFrame "
+            "and which returns List[Part]"))
     return report
 
 
@@ -147,7 +183,8 @@ def _run_program(lib: Library, info: FunctionInfo, fr: FunctionReport) -> list[D
         return []
     except UserCodeError as exc:
         fr.probes_failed = 1
-        return [error("SD506", exc.span or info.span, f"program() raised {exc.error_type}: {exc.user_message}")]
+        return [error("SD506", exc.span if exc.span is not None and exc.span.file == info.span.file else info.span,
+                      f"program() raised {exc.error_type}: {exc.user_message}")]
     except ResourceLimitError as exc:
         fr.probes_failed = 1
         return [error("SD509", info.span, f"program() hit the {exc.resource} limit")]
@@ -217,61 +254,39 @@ class _Prober:
         self.lib, self.info, self.fr, self.n = lib, info, fr, n
         self.rng = random.Random(f"{seed}:{info.name}")
         self.found: dict[str, Diagnostic] = {}
+        self.exhausted = False            # one probe ran out of steps or time: run no more
+        self.limits = dataclasses.replace(lib.limits, steps=min(lib.limits.steps, PROBE_STEPS),
+                                          timeout_s=min(lib.limits.timeout_s, PROBE_SECONDS))
 
-    def report(self, code: str, message: str, severity=Severity.ERROR) -> None:
+    def report(self, code: str, message: str, severity=Severity.ERROR, span: Optional[Span] = None) -> None:
         if code not in self.found:
-            self.found[code] = Diagnostic(code, severity, self.info.span, message)
+            self.found[code] = Diagnostic(code, severity, span or self.info.span, message)
 
     def run(self) -> list[Diagnostic]:
-        params = self.info.signature.shape_params
-        defaults = {p.name: p.default for p in params if p.has_default}
-        if len(defaults) != len(params):
-            return []
-        sets = [defaults] + [self.sample(params) for _ in range(self.n)]
+        doms, missing = PV.domains(self.info.signature.shape_params)
+        self.fr.sources = {n: d.source for n, d in doms.items()}
+        if missing:
+            self.fr.skipped = "not probed: no value can be chosen for " + ", ".join(missing)
+            self.found["SD306:probe"] = warning(
+                "SD306", self.info.span, f"{self.info.name} is not probed: no value can be chosen for "
+                + ", ".join(f"'{m}'" for m in missing), "give it a default, or document its options")
+            return list(self.found.values())
+        base = PV.typical(doms)
+        sets = [base] + [PV.draw(doms, self.rng) for _ in range(self.n)]
         outputs: list[Optional[tuple]] = []
         for i, kwargs in enumerate(sets):
             for cf in PROBE_FRAMES[: 1 if i else 2]:
+                if self.exhausted:
+                    return list(self.found.values())
                 out = self.probe(cf, kwargs)
                 if cf is PROBE_FRAMES[0]:
                     outputs.append(out)
         if outputs[0] is not None:
-            again = self.probe(PROBE_FRAMES[0], defaults, count=False)
+            again = self.probe(PROBE_FRAMES[0], base, count=False)
             if again is not None and again != outputs[0]:
                 self.report("SD507", f"{self.info.name}: two runs with the same arguments give different output")
-        self.no_op_params(params, defaults, outputs[0])
+        self.no_op_params(doms, base, outputs[0])
         return list(self.found.values())
-
-    def sample(self, params) -> dict:
-        out = {}
-        for p in params:
-            d = p.default
-            if p.type is T.BOOL or type(d) is bool:
-                out[p.name] = self.rng.random() < 0.5
-            elif p.options:
-                out[p.name] = self.rng.choice(p.options)
-            elif p.type is T.INT or type(d) is int:
-                lo, hi = _int_range(p)
-                out[p.name] = self.rng.randint(lo, max(lo, hi))
-            elif p.type is T.FLOAT or type(d) is float:
-                lo, hi = _float_range(p)
-                out[p.name] = self.rng.uniform(min(lo, hi), max(lo, hi))
-            else:
-                out[p.name] = d
-        return out
-
-    def variations(self, p: ParamInfo) -> list:
-        d = p.default
-        if type(d) is bool:
-            return [not d]
-        if p.options:
-            return [o for o in p.options if o != d]
-        if type(d) is int:
-            lo, hi = _int_range(p)
-            return [v for v in sorted({lo, hi, d + 1, d - 1}) if lo <= v <= hi and v != d]
-        if type(d) is float:
-            lo, hi = _float_range(p)
-            return [v for v in (lo + (hi - lo) * 0.25, lo + (hi - lo) * 0.75) if v != d]
-        return []
 
     def probe(self, cf: CoordFrame, kwargs: dict, count: bool = True) -> Optional[tuple]:
         name = self.info.name
@@ -279,15 +294,22 @@ class _Prober:
         if count:
             self.fr.probes_run += 1
         try:
-            parts = self.lib.call(name, cf, **kwargs)
+            parts = self.lib.call(name, cf, limits=self.limits, **kwargs)
         except UserCodeError as exc:
             self.fr.probes_failed += count
-            self.report("SD506", f"{name}({args}) raised {exc.error_type}: {exc.user_message}"
-                        + (f" (line {exc.line})" if exc.line else ""))
+            self.report("SD506", f"{name}({args}) raised {exc.error_type}: {exc.user_message}",
+                        span=exc.span if exc.span is not None and exc.span.file == self.info.span.file else None)
             return None
         except ResourceLimitError as exc:
             self.fr.probes_failed += count
-            self.report("SD509", f"{name}({args}) hit the {exc.resource} limit")
+            if exc.resource in ("steps", "timeout_s"):
+                self.exhausted = True
+                loop = _enclosing_loop(self.info.defn, exc.span)
+                self.report("SD509", f"{name}({args}) hit the {exc.resource} limit"
+                            + (" in this loop (no further probes run)" if loop else " (no further probes run)"),
+                            span=loop or exc.span)
+            else:
+                self.report("SD509", f"{name}({args}) hit the {exc.resource} limit", span=exc.span)
             return None
         except InvalidOutputError as exc:
             self.fr.probes_failed += count
@@ -325,38 +347,40 @@ class _Prober:
             if any(a < b - TOL * scale for a, b in zip(plo, lo)) or any(a > b + TOL * scale for a, b in zip(phi, hi)):
                 self.report("SD502", f"{name}({args}): part {i}{' (' + p.name + ')' if p.name else ''} lies outside the frame")
                 break
-        if _components(parts, TOL * scale) > 1:
-            self.report("SD508", f"{name}({args}): some parts touch no other part (disconnected or floating)",
-                        Severity.WARNING)
+        groups = components(parts, TOL * scale)
+        if len(groups) > 1:
+            self.report("SD508", f"{name}({args}): the parts form {len(groups)} separate groups that do not "
+                        f"touch each other: {_name_groups(parts, groups)}", Severity.WARNING)
 
-    def no_op_params(self, params, defaults: dict, base: Optional[tuple]) -> None:
-        if base is None:
+    def no_op_params(self, doms: dict, base: dict, out0: Optional[tuple]) -> None:
+        if out0 is None:
             return
-        for p in params:
+        for pname, dom in doms.items():
+            variations = dom.variations()
             changed = False
-            for v in self.variations(p):
-                out = self.probe(PROBE_FRAMES[0], dict(defaults, **{p.name: v}), count=False)
-                if out is None or out != base:
+            for v in variations:
+                out = self.probe(PROBE_FRAMES[0], dict(base, **{pname: v}), count=False)
+                if self.exhausted or out is None or out != out0:
                     changed = True
                     break
-            if not changed and self.variations(p):
+            if not changed and variations:
                 d = Diagnostic("SD504", Severity.WARNING, self.info.span,
-                               f"{self.info.name}: parameter '{p.name}' never changes the output")
-                self.found[f"SD504:{p.name}"] = d
+                               f"{self.info.name}: parameter '{pname}' never changes the output")
+                self.found[f"SD504:{pname}"] = d
 
 
-def _int_range(p: ParamInfo) -> tuple[int, int]:
-    """The documented range of an int parameter, or a small one around its default."""
-    if p.range:
-        return int(math.ceil(p.range[0])), int(math.floor(p.range[1]))
-    return max(1, p.default - 2), p.default + 2
-
-
-def _float_range(p: ParamInfo) -> tuple[float, float]:
-    """The documented range of a float parameter, or half to one and a half times its default."""
-    if p.range:
-        return p.range
-    return (p.default * 0.5, p.default * 1.5) if p.default else (0.0, 1.0)
+def _enclosing_loop(defn, span: Optional[Span]) -> Optional[Span]:
+    """The innermost ``while``/``for`` of ``defn`` whose body holds the statement at ``span``."""
+    if span is None:
+        return None
+    best = None
+    for node in ir.walk(defn.body):
+        if isinstance(node, (ir.While, ir.For)) and node.span.file == span.file and \
+                node.span.line <= span.line <= (node.span.end_line or node.span.line):
+            if best is None or node.span.line >= best.line:
+                best = node.span
+    return None if best is None else Span(best.file, best.line, best.col, best.line, best.col + (
+        5 if isinstance(best, ir.While) else 3))
 
 
 def _corners(p: Part) -> tuple[tuple, tuple]:
@@ -369,7 +393,8 @@ def _fmt(cf: CoordFrame) -> str:
     return "(" + ", ".join(f"{v:.4g}" for v in cf.as_tuple()) + ")"
 
 
-def _components(parts: list[Part], tol: float) -> int:
+def components(parts: list[Part], tol: float) -> list[list[int]]:
+    """The groups of parts that touch (within ``tol``), each a sorted list of part indices."""
     n = len(parts)
     parent = list(range(n))
 
@@ -384,4 +409,15 @@ def _components(parts: list[Part], tol: float) -> int:
             (alo, ahi), (blo, bhi) = boxes[i], boxes[j]
             if all(alo[k] <= bhi[k] + tol and blo[k] <= ahi[k] + tol for k in range(3)):
                 parent[find(i)] = find(j)
-    return len({find(i) for i in range(n)})
+    groups: dict[int, list[int]] = {}
+    for i in range(n):
+        groups.setdefault(find(i), []).append(i)
+    return sorted(groups.values())
+
+
+def _name_groups(parts: list[Part], groups: list[list[int]], shown: int = 4) -> str:
+    def one(g: list[int]) -> str:
+        items = [f"{i}" + (f" ({parts[i].name})" if parts[i].name else "") for i in g[:6]]
+        return "{parts " + ", ".join(items) + (f", ... {len(g) - 6} more" if len(g) > 6 else "") + "}"
+    text = "; ".join(one(g) for g in groups[:shown])
+    return text + (f"; and {len(groups) - shown} more groups" if len(groups) > shown else "")

@@ -83,6 +83,7 @@ CODES: dict[str, str] = {
     "SD404": "enum options not listed",
     "SD405": "bad Valid options",
     "SD406": "documented parameter does not exist",
+    "SD407": "no library function in the file",
     # SD5xx dynamic probes
     "SD501": "union bounding box differs from the frame",
     "SD502": "part outside the frame",

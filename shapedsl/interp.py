@@ -58,7 +58,7 @@ class UserFunction:
     def __init__(self, defn: ir.FunctionDef, module: ModuleState, env: Optional[Env], defaults: tuple):
         self.defn, self.module, self.env, self.defaults = defn, module, env, defaults
         # parts are attributed to the outermost library function below a program or sampler
-        self.is_library = bool(defn.params) and defn.params[0].type is ir.T.FRAME and defn.name != "sample_shape"
+        self.is_library = defn.kind == "library"
 
     @property
     def name(self) -> str:

@@ -300,6 +300,7 @@ class FunctionDef:
     span: Span                        # the whole definition
     name_span: Span                   # just the name, for diagnostics
     doc_line: int = 0                 # line where the doc-string starts
+    kind: str = "helper"              # "library" | "sampler" | "program" | "helper" (lower.function_kind)
 
 
 Stmt = Union[Assign, AugAssign, ExprStmt, If, For, While, Break, Continue, Pass, Return, Assert,

@@ -27,7 +27,7 @@ from shapedsl.docstring import DocString, parse_docstring
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
-from shapedsl.lower import Lowerer, _Fatal, _Scope, lower_module
+from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.parse import check_tree_shape, parse_source, parse_text
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
@@ -86,17 +86,6 @@ class FunctionInfo:
     def is_stub(self) -> bool:
         """An interface declaration: the body is only `...` or `pass`."""
         return all(isinstance(st, ir.Pass) for st in self.defn.body)
-
-
-def _kind_of(defn: ir.FunctionDef) -> str:
-    if defn.name == "sample_shape":
-        return "sampler"
-    if defn.name == "program":
-        return "program"
-    if defn.params and defn.params[0].type is T.FRAME and (defn.returns or "").replace(" ", "") in (
-            "List[Part]", "list[Part]", "list", "List"):
-        return "library"
-    return "helper"
 
 
 def copy_in(value):
@@ -237,16 +226,16 @@ def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMI
 def apply_python_tier(built: BuildResult) -> BuildResult:
     """With allow_python: move the functions that fail the subset to the RestrictedPython
     tier (they run in the worker process), if RestrictedPython accepts the file."""
-    if built.module is None or not any(d.is_error for d in built.diagnostics):
+    if built.module is None or not any(blocks_loading(d) for d in built.diagnostics):
         return built
-    names = tiers.python_functions(built.diagnostics, built.defs, built.module)
+    names = tiers.python_functions([d for d in built.diagnostics if blocks_loading(d)], built.defs, built.module)
     if names is None:      # an error outside every function (a class, say): all of it runs there
         names = set(built.defs)
     rp = tiers.restricted_errors(built.source, built.module.filename)
     if rp:
         built.diagnostics = built.diagnostics + rp
         return built
-    built.diagnostics = tiers.soften(built.diagnostics)
+    built.diagnostics = [tiers.soften([d])[0] if blocks_loading(d) else d for d in built.diagnostics]
     built.python = names
     return built
 
@@ -411,7 +400,7 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     vo_ir = None
     if doc is not None and doc.valid_options is not None:
         vo_ir = _lower_valid_options(doc, defn, module, diags)
-    return FunctionInfo(defn.name, _kind_of(defn), Signature(tuple(params), defn.returns), doc,
+    return FunctionInfo(defn.name, defn.kind, Signature(tuple(params), defn.returns), doc,
                         defn.name_span, defn, vo_ir)
 
 
@@ -430,6 +419,8 @@ def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module
             low.scopes.append(_Scope({p.name for p in defn.params}, True, qualname=defn.name))
             low.offset = (line, col)
             expr = low.testlist(tree.children[0])
+            if any(d.is_error for d in low.diags):       # e.g. a name that is not defined
+                raise _Fatal()
         except (CompileError, _Fatal, RecursionError) as exc:
             msgs = [d.message for d in getattr(exc, "diagnostics", ())] + [d.message for d in low.diags] \
                 if isinstance(exc, _Fatal) else [d.message for d in exc.diagnostics]
@@ -448,11 +439,11 @@ def compile_library(source: bytes | str, filename: str = "<library>", limits: Li
     built = build_module(source, filename, limits, tuple(Path(d) for d in search_dirs))
     if allow_python:
         built = apply_python_tier(built)
-    if built.module is None or any(d.is_error for d in built.diagnostics):
-        raise CompileError.from_diagnostics(built.diagnostics)
+    if built.module is None or any(blocks_loading(d) for d in built.diagnostics):
+        raise CompileError.from_diagnostics([d for d in built.diagnostics if blocks_loading(d)] or built.diagnostics)
     lib = Library(built, filename, limits)
-    if any(d.is_error for d in lib.diagnostics):      # e.g. a Valid options entry that does not lower
-        raise CompileError.from_diagnostics(lib.diagnostics)
+    if any(blocks_loading(d) for d in lib.diagnostics):
+        raise CompileError.from_diagnostics([d for d in lib.diagnostics if blocks_loading(d)])
     return lib
 
 

@@ -23,7 +23,35 @@ from shapedsl.ops import BINARY_SYMBOLS
 from shapedsl.parse import normalize_name
 from shapedsl.strings import decode_plain, split_prefix
 
-__all__ = ["Lowerer", "lower_module", "span_of", "_Fatal", "_Scope"]
+__all__ = ["Lowerer", "lower_module", "span_of", "_Fatal", "_Scope", "blocks_loading", "function_kind"]
+
+# Errors that `check` reports but that never stop a file from loading, running or validating:
+# CPython raises the first three only when the line runs (NameError, TypeError; the interpreter
+# raises them at the same point), and a doc-string never changes what the code does.
+CHECK_ONLY_CODES = frozenset({"SD301", "SD302", "SD303", "SD401", "SD402", "SD403", "SD404", "SD405", "SD406"})
+LIBRARY_RETURNS = frozenset({"List[Part]", "list[Part]", "list", "List", "typing.List[Part]"})
+
+
+def blocks_loading(d: Diagnostic) -> bool:
+    """Whether a diagnostic stops ``load_library``/``run``/``validate`` (not only ``check``)."""
+    return d.is_error and d.code not in CHECK_ONLY_CODES
+
+
+def function_kind(name: str, params: tuple, returns: Optional[str], doc: Optional[str], top_level: bool) -> str:
+    """What a def is, decided once here (the loader, the interpreter's part attribution, check
+    and validation all read ``FunctionDef.kind``): "sampler" (``sample_shape``), "program",
+    "library" (a public top-level def whose first parameter is a ``CoordFrame`` and which returns
+    ``List[Part]`` or is unannotated, or one whose doc-string has ``Valid options:``), or "helper"."""
+    if not top_level or name.startswith("_"):
+        return "helper"
+    if name in ("sample_shape", "program"):
+        return "sampler" if name == "sample_shape" else "program"
+    ret = (returns or "").replace(" ", "")
+    if params and params[0].type is T.FRAME and (not ret or ret in LIBRARY_RETURNS):
+        return "library"
+    if doc and "valid options" in doc.lower() and params:
+        return "library"
+    return "helper"
 
 
 class Lowerer(ExprLowerer):
@@ -48,6 +76,7 @@ class Lowerer(ExprLowerer):
         self.current_fn: str = ""
         self.imports: list[tuple[str, str, Optional[str]]] = []   # (bound name, module, attribute)
         self.facades: dict[str, str] = {}                        # bound name -> "math" | "random"
+        self.undefined: set[str] = set()
 
     # ------------------------------------------------------------ module
     def module(self, tree: Tree) -> ir.Module:
@@ -270,8 +299,10 @@ class Lowerer(ExprLowerer):
         finally:
             self.scopes.pop()
             self.current_fn, self.loop_depth = outer_fn, outer_loop
-        return ir.FunctionDef(name, tuple(params), self._annotation(ret),
-                              body_ir, doc, frozenset(local_names), self.span(st), self.span(name_tok), doc_line)
+        returns = self._annotation(ret)
+        kind = function_kind(name, tuple(params), returns, doc, top_level=qual == name)
+        return ir.FunctionDef(name, tuple(params), returns, body_ir, doc, frozenset(local_names), self.span(st),
+                              self.span(name_tok), doc_line, kind)
 
     def _text(self, node) -> str:
         sp = span_of(node, self.filename)

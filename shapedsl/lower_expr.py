@@ -73,6 +73,8 @@ def span_of(node, filename: str, offset: tuple[int, int] | None = None) -> Span:
 class ExprLowerer:
     """Expression lowering and the helpers every part of the visitor uses."""
 
+    undefined: set[str]          # names that are defined nowhere (they raise NameError when run)
+
     # ------------------------------------------------------------ helpers
     def span(self, node) -> Span:
         return span_of(node, self.filename, self.offset)
@@ -136,11 +138,14 @@ class ExprLowerer:
                                    "exception classes appear only in `raise`")
         if name in B.FUNCTIONS:
             return ir.Name(name, sp, Scope.BUILTIN)
-        if name in ("math", "random"):
-            raise self.err("SD301", node, f"name '{name}' is not defined", f"add 'import {name}' at the top of the file")
         if name in B.FORBIDDEN:
             raise self.err("SD203", node, f"'{name}' is not allowed ({B.FORBIDDEN[name]})")
-        raise self.err("SD301", node, f"name '{name}' is not defined")
+        # CPython raises NameError only when the line runs: report it (a check error that does
+        # not stop loading, see RUN_TIME_CODES) and lower it to a global lookup that raises it
+        self.diags.append(error("SD301", sp, f"name '{name}' is not defined",
+                                f"add 'import {name}' at the top of the file" if name in ("math", "random") else None))
+        self.undefined.add(name)
+        return ir.Name(name, sp, Scope.GLOBAL)
 
     def _e_const_none(self, node):
         return ir.Const(None, self.span(node))
@@ -289,17 +294,21 @@ class ExprLowerer:
 
     def _check_arity(self, name: str, n_pos: int, keywords, node) -> None:
         params, required = self.signatures[name]
+        # CPython raises these TypeErrors when the call runs (the interpreter does the same):
+        # check errors that do not stop loading (RUN_TIME_CODES)
         if n_pos > len(params):
-            raise self.err("SD302", node, f"{name}() takes {len(params)} positional arguments but {n_pos} were given")
+            self.err("SD302", node, f"{name}() takes {len(params)} positional arguments but {n_pos} were given")
+            return
         for k in keywords:
             if k.name not in params:
-                raise self.err("SD303", k.span, f"{name}() got an unexpected keyword argument '{k.name}'",
-                               f"its parameters are: {', '.join(params)}")
+                self.err("SD303", k.span, f"{name}() got an unexpected keyword argument '{k.name}'",
+                         f"its parameters are: {', '.join(params)}")
+                return
         given = set(params[:n_pos]) | {k.name for k in keywords}
         missing = [p for p in params[:required] if p not in given]
         if missing:
-            raise self.err("SD302", node, f"{name}() missing required argument{'s' if len(missing) > 1 else ''}: "
-                           + ", ".join(f"'{m}'" for m in missing))
+            self.err("SD302", node, f"{name}() missing required argument{'s' if len(missing) > 1 else ''}: "
+                     + ", ".join(f"'{m}'" for m in missing))
 
     def _e_getattr(self, node):
         return self._attribute(node, as_call=False)
@@ -319,6 +328,8 @@ class ExprLowerer:
             self._attribute_base = False
         if value is None:
             value = self.expr(value_node)
+        if isinstance(value, ir.Name) and value.scope is Scope.GLOBAL and value.id in self.undefined:
+            return ir.Attribute(value, attr, self.span(node))     # the NameError comes first
         if isinstance(value, ir.Name) and value.scope is Scope.GLOBAL and value.id in self.facades:
             module = self.facades[value.id]
             facade = B.MODULES[module]

@@ -7,7 +7,7 @@ import math
 import random
 
 import shapedsl
-from shapedsl import pyref
+from shapedsl import probe_values, pyref
 from shapedsl.library import NO_DEFAULT
 from shapedsl.values import FIELDS
 
@@ -66,7 +66,13 @@ def cpython_namespace(source: str, filename: str) -> dict:
 def parameter_sets(info, rng: random.Random, n: int = 4):
     params = [p for p in info.signature.shape_params]
     if any(p.default is NO_DEFAULT for p in params):
-        return []
+        # no defaults (LLM interfaces often have none): the values check's probes use
+        doms, missing = probe_values.domains(params)
+        if missing:
+            return []
+        base = probe_values.typical(doms)
+        return [base] + [dict(base, **{k: v}) for k, d in doms.items() for v in d.variations()] + \
+            [probe_values.draw(doms, rng) for _ in range(n)]
     base = {p.name: p.default for p in params}
     out = [dict(base)]
     for p in params:

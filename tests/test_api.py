@@ -114,11 +114,11 @@ def test_load_library_errors_are_shapedsl_errors(tmp_path):
         load_library(tmp_path / "missing.py")
     assert [d.code for d in info.value.diagnostics] == ["SD007"]
     bad = tmp_path / "bad.py"
-    bad.write_text("def f() -> int:\n    return nope\n")
+    bad.write_text("def f() -> int:\n    import os\n    return 1\n")
     with pytest.raises(CompileError) as info:
         load_library(bad)
     (d,) = info.value.diagnostics
-    assert (d.code, d.span.file, d.span.line, d.span.col) == ("SD301", str(bad), 2, 12)
+    assert (d.code, d.span.file, d.span.line, d.span.col) == ("SD201", str(bad), 2, 5)
 
 
 def test_compile_library_filename_is_used_in_diagnostics():
@@ -421,3 +421,77 @@ def test_hostile_sources_only_raise_shapedsl_errors(src):
     except BaseException as exc:  # pragma: no cover - what this test is about
         pytest.fail(f"{type(exc).__name__} escaped: {exc}")
     pytest.fail("hostile source ran without an error")
+
+
+# ------------------------------------------------------------------ run-time NameError (issue 10 §3)
+_TYPO = '''import math
+
+def base(CF: CoordFrame, fancy: bool = False) -> List[Part]:
+    """
+    Description: a slab.
+    Parts:
+        slab: the slab.
+        Valid options: [1]
+    Parameters:
+        fancy (bool): the rarely taken branch, with a typo.
+    """
+    if fancy:
+        return [make_part("slab", CF.width * scal, CF.height, CF.depth, CF.x_pos, CF.y_pos, CF.z_pos)]
+    return [make_part("slab", CF.width, CF.height, CF.depth, CF.x_pos, CF.y_pos, CF.z_pos)]
+
+
+def other(CF: CoordFrame) -> List[Part]:
+    return [make_part("a", mathh.sqrt(CF.width), CF.height, CF.depth, CF.x_pos, CF.y_pos, CF.z_pos)]
+'''
+
+
+def test_undefined_name_raises_name_error_where_cpython_does():
+    lib = compile_library(_TYPO, filename="typo.py")           # loads: SD301 is a check error only
+    assert [d.code for d in lib.diagnostics if d.is_error] == ["SD301", "SD301"]
+    cf = CoordFrame(1, 1, 1, 0, 0, 0)
+    assert len(lib.call("base", cf)) == 1                       # the branch not taken: CPython's result
+    with pytest.raises(UserCodeError) as info:
+        lib.call("base", cf, fancy=True)
+    assert (info.value.error_type, info.value.user_message, info.value.line) == \
+        ("NameError", "name 'scal' is not defined", 13)
+    with pytest.raises(UserCodeError) as info:                  # a module that is not defined either
+        lib.call("other", cf)
+    assert (info.value.error_type, info.value.user_message) == ("NameError", "name 'mathh' is not defined")
+    ns = {}
+    from shapedsl import pyref
+    ns = pyref.namespace()
+    exec(compile(_TYPO, "typo.py", "exec"), ns)
+    with pytest.raises(NameError, match="name 'scal' is not defined"):
+        ns["base"](ns["CoordFrame"](1, 1, 1, 0, 0, 0), fancy=True)
+
+
+def test_undefined_name_is_still_a_check_error():
+    from shapedsl.check import check_source
+    report = check_source(_TYPO, "typo.py", probes=2)
+    codes = [(d.code, d.span.line) for d in report.diagnostics if d.is_error]
+    assert ("SD301", 13) in codes and ("SD301", 18) in codes
+    assert report.errors and any(d.code == "SD506" and "NameError" in d.message for d in report.diagnostics)
+
+
+def test_library_function_is_decided_once_at_lowering():
+    # a private helper that takes a frame and returns parts is a helper: the sampler's parts
+    # are attributed to the public library function, and the loader calls it a helper too
+    src = '''from typing import List
+
+def _slab(cf: CoordFrame, name: str) -> List[Part]:
+    return [make_part(name, cf.width, cf.height, cf.depth, cf.x_pos, cf.y_pos, cf.z_pos)]
+
+
+def slab(CF: CoordFrame) -> List[Part]:
+    return _slab(CF, "slab")
+
+
+def sample_shape(G_CF: CoordFrame) -> List[Part]:
+    return slab(G_CF) + _slab(G_CF, "loose")
+'''
+    lib = compile_library(src, "k.py")
+    assert {n: f.kind for n, f in lib.functions.items()} == {"_slab": "helper", "slab": "library",
+                                                             "sample_shape": "sampler"}
+    assert {n: f.defn.kind for n, f in lib.functions.items()} == {n: f.kind for n, f in lib.functions.items()}
+    parts = lib.call("sample_shape", CoordFrame(1, 1, 1, 0, 0, 0))
+    assert [(p.name, p.origin) for p in parts] == [("slab", "slab"), ("loose", None)]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import pytest
 
-from shapedsl.check import REPORT_VERSION, check_file, check_files, check_source
+from shapedsl.check import REPORT_VERSION, CheckReport, check_file, check_files, check_source
 from shapedsl.diagnostics import CODES
 from shapedsl.limits import Limits
 
@@ -98,7 +98,8 @@ def test_json_report_is_versioned_with_stable_keys(tmp_path):
     good_j, bad_j = data["files"]
     assert good_j["path"] == str(good) and good_j["errors"] == 0
     assert {f["name"] for f in good_j["functions"]} == {"slab", "helper", "sample_shape"}
-    assert set(good_j["functions"][0]) == {"name", "kind", "tier", "probes_run", "probes_failed"}
+    assert set(good_j["functions"][0]) == {"name", "kind", "tier", "probes_run", "probes_failed",
+                                            "value_sources", "skipped"}
     (d,) = bad_j["diagnostics"]
     assert set(d) == {"code", "severity", "file", "line", "col", "end_line", "end_col", "message", "hint"}
     assert (d["code"], d["severity"], d["file"], d["line"], d["col"]) == ("SD301", "error", str(bad), 31, 16)
@@ -192,12 +193,13 @@ def test_stub_doc_strings_are_still_checked():
 
 
 # ------------------------------------------------------------------ schema details
-def test_parameter_without_default_is_a_warning_and_not_probed():
+def test_parameter_without_default_is_a_warning_and_still_probed():
     src = LIB.replace("t: float = 0.5", "t: float")
     report = check_source(src, "lib.py", probes=3)
     assert [(d.code, d.severity.value, d.span.line, d.span.col) for d in report.diagnostics] == \
         [("SD306", "warning", 4, 26)]
-    assert {f.name: f for f in report.functions}["slab"].probes_run == 0
+    fr = {f.name: f for f in report.functions}["slab"]
+    assert fr.probes_run == 5 and fr.sources["t"] == "doc-string range [0.2, 0.8]"
 
 
 def test_unannotated_parameter_is_a_warning():
@@ -268,3 +270,107 @@ def test_each_probe_code_is_reported_once_per_function():
     report = check_source(src, "lib.py", probes=10)
     assert [d.code for d in report.diagnostics] == ["SD506"]
     assert {f.name: f for f in report.functions}["slab"].probes_failed >= 11
+
+
+# ------------------------------------------------------------------ issue 10 §1: probe every function
+def _fn(name: str, params: str, doc_params: str, body: str, valid: str = "[2]") -> str:
+    return f'''
+def {name}(CF: CoordFrame{params}) -> List[Part]:
+    """
+    Description: test function.
+    Parts:
+        p: parts.
+        Valid options: {valid}
+    Parameters:
+{doc_params}    """
+{body}
+'''
+
+
+_TWO = ("    h = CF.height / 2\n"
+        "    return [make_part('a', CF.width, h, CF.depth, CF.x_pos, CF.y_pos - h / 2, CF.z_pos),\n"
+        "            make_part('b', CF.width, h, CF.depth, CF.x_pos, CF.y_pos + h / 2, CF.z_pos)]")
+
+
+def test_function_without_defaults_is_probed_and_its_division_by_zero_found():
+    src = "from typing import List\n" + _fn(
+        "split", ", share: float, count: int, style: str",
+        "        share (float): share of the height, between 0.1 and 0.9.\n"
+        "        count (int): how many, 2 to 6.\n"
+        "        style (str): one of 'flat', 'round'.\n",
+        "    h = CF.height / (count - count)\n" + _TWO)
+    report = check_source(src, "lib.py", probes=3)
+    assert report.errors
+    (d,) = [d for d in report.diagnostics if d.code == "SD506"]
+    assert (d.span.line, d.span.col) == (14, 9)        # the caret on the failing expression
+    assert "ZeroDivisionError" in d.message
+    fr = report.functions[0]
+    assert fr.probes_run == 5
+    assert fr.sources == {"share": "doc-string range [0.1, 0.9]", "count": "doc-string range [2, 6]",
+                          "style": "doc-string options"}
+    rendered = CheckReport([report]).render()
+    assert "share from doc-string range [0.1, 0.9]" in rendered
+
+
+def test_values_from_types_when_nothing_is_documented():
+    src = "from typing import List\n" + _fn("f", ", a: float, n: int, flag: bool", "        none documented.\n", _TWO)
+    fr = check_source(src, "lib.py", probes=2).functions[0]
+    assert fr.sources == {"a": "type float: fraction of the frame in (0, 1)", "n": "type int: 1..8",
+                          "flag": "type bool: both ways"}
+    assert fr.probes_run == 4
+
+
+def test_probes_are_seeded():
+    src = "from typing import List\n" + _fn(
+        "f", ", a: float", "        a (float): a share, in [0, 1].\n",
+        "    assert a < 0.97, f'a={a}'\n" + _TWO)
+    runs = [json.dumps(check_source(src, "lib.py", probes=30, seed=s).to_json(), sort_keys=True) for s in (1, 1, 2)]
+    assert runs[0] == runs[1]
+    assert runs[0] != runs[2]
+
+
+def test_one_functions_errors_hide_nothing_of_the_others():
+    bad_doc = _fn("first", ", a: float = 0.5", "        a (float): share, range [0.1, 0.9].\n", _TWO,
+                  valid="[[2] (depends")       # unreadable Valid options: SD405 on this function only
+    static = _fn("second", ", a: float = 0.5", "        a (float): share, range [0.1, 0.9].\n",
+                 "    import os\n" + _TWO)      # a static error inside this function only
+    runtime = _fn("third", ", a: float = 0.5", "        a (float): share, range [0.1, 0.9].\n",
+                  "    x = 1 / 0\n" + _TWO)
+    report = check_source("from typing import List\n" + bad_doc + static + runtime, "lib.py", probes=2)
+    found = {(d.code, d.span.line) for d in report.diagnostics if d.is_error}
+    assert ("SD201", 25) in found                       # second's static error
+    assert ("SD506", 39) in found                       # third is still probed
+    assert any(c == "SD405" for c, _ in found)          # first's doc-string
+    frs = {f.name: f for f in report.functions}
+    assert frs["first"].probes_run > 0                  # a doc-string error does not stop its probes
+    assert frs["second"].probes_run == 0 and "has errors" in frs["second"].skipped
+    assert frs["third"].probes_run > 0
+
+
+def test_while_true_stops_after_one_probe_at_the_loop_line():
+    src = "from typing import List\n" + _fn(
+        "spin", ", n: int = 3", "        n (int): count, range [1, 5].\n",
+        "    i = 0\n    while True:\n        i += 1\n    return []")
+    report = check_source(src, "lib.py", probes=8, limits=Limits(steps=20_000))
+    (d,) = [d for d in report.diagnostics if d.code == "SD509"]
+    assert (d.span.line, d.span.col) == (13, 5) and "steps limit in this loop" in d.message
+    assert report.functions[0].probes_run == 1
+
+
+def test_disconnected_parts_name_their_groups():
+    body = ("    w = CF.width / 5\n"
+            "    return [make_part('left', w, CF.height, CF.depth, CF.x_pos - 2 * w, CF.y_pos, CF.z_pos),\n"
+            "            make_part('right', w, CF.height, CF.depth, CF.x_pos + 2 * w, CF.y_pos, CF.z_pos)]")
+    report = check_source("from typing import List\n" + _fn("pair", "", "", body), "lib.py", probes=0)
+    (d,) = [d for d in report.diagnostics if d.code == "SD508"]
+    assert "the parts form 2 separate groups" in d.message
+    assert "{parts 0 (left)}; {parts 1 (right)}" in d.message
+
+
+def test_file_without_library_function_is_an_error():
+    report = check_source("def helper(x: float) -> float:\n    return x * 2\n", "lib.py", probes=1)
+    assert [(d.code, d.severity.value) for d in report.diagnostics] == [("SD407", "error")]
+    assert check_files.__name__ and report.errors == 1
+    # a program file is checked by running it: no SD407
+    prog = "def program() -> List[Part]:\n    return [make_part('a', 1, 1, 1, 0, 0, 0)]\n"
+    assert not check_source(prog, "prog.py").diagnostics

@@ -157,11 +157,23 @@ def test_run_user_error_exit_1_without_traceback(tmp_path):
 
 def test_run_compile_error_exit_1_and_shows_the_line(tmp_path):
     p = tmp_path / "prog.py"
+    p.write_text("def program():\n    import os\n    return []\n")
+    result = invoke("run", str(p))
+    assert result.exit_code == 1
+    assert "SD201" in result.output
+    assert "    2 |     import os" in result.output
+    no_traceback(result.output)
+
+
+def test_run_undefined_name_is_a_name_error_where_cpython_raises_it(tmp_path):
+    p = tmp_path / "prog.py"
+    p.write_text("def program():\n    if False:\n        return nope\n    return [make_part('a', 1, 1, 1, 0, 0, 0)]\n")
+    result = invoke("run", str(p))
+    assert result.exit_code == 0, result.output
     p.write_text("def program():\n    return nope\n")
     result = invoke("run", str(p))
     assert result.exit_code == 1
-    assert "SD301" in result.output
-    assert "    2 |     return nope" in result.output
+    assert "NameError" in result.output and "name 'nope' is not defined" in result.output
     no_traceback(result.output)
 
 

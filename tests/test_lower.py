@@ -44,8 +44,9 @@ def names(fn: ir.FunctionDef, ident: str) -> list[ir.Name]:
 
 
 def diags(src: str):
+    """The errors check reports for a snippet (most are helper-only: SD407 is not the point here)."""
     report = check_source(src, "t.py", probes=0)
-    return [(d.code, d.span.line, d.span.col) for d in report.diagnostics if d.is_error]
+    return [(d.code, d.span.line, d.span.col) for d in report.diagnostics if d.is_error and d.code != "SD407"]
 
 
 # ------------------------------------------------------------------ scopes
@@ -235,7 +236,8 @@ def test_every_bad_statement_is_reported_in_one_pass():
 def test_duplicate_definition_is_a_warning_and_the_later_wins():
     src = "def f():\n    return 1\n\ndef f():\n    return 2\n"
     report = check_source(src, "t.py", probes=0)
-    assert [(d.code, d.severity.value, d.span.line) for d in report.diagnostics] == [("SD305", "warning", 4)]
+    assert [(d.code, d.severity.value, d.span.line) for d in report.diagnostics if d.code != "SD407"] == \
+        [("SD305", "warning", 4)]
     assert compile_library(src, "t.py").call_raw("f") == 2
 
 
@@ -260,18 +262,25 @@ def test_program_imports_resolve_beside_the_file(tmp_path):
 
 
 def test_program_unknown_keyword_on_library_function(tmp_path):
-    # the library's signatures are known when the program is compiled: SD303 at the keyword
+    # the library's signatures are known when the program is compiled: SD303 at the keyword, a
+    # check error; CPython raises the TypeError only when the call runs, and so does shapedsl
     src, path = _program(tmp_path, "    return four_leg_base(cf, leg_size=0.07)\n")
-    with pytest.raises(CompileError) as info:
-        compile_program(src, str(path), search_dirs=(tmp_path,))
-    assert [(d.code, d.span.line, d.span.col) for d in info.value.diagnostics] == [("SD303", 6, 30)]
+    built = build_module(src, str(path), search_dirs=(tmp_path,))
+    assert [(d.code, d.span.line, d.span.col) for d in built.diagnostics if d.is_error] == [("SD303", 6, 30)]
+    prog = compile_program(src, str(path), search_dirs=(tmp_path,))
+    with pytest.raises(UserCodeError) as info:
+        prog.execute()
+    assert info.value.error_type == "TypeError" and "unexpected keyword argument 'leg_size'" in info.value.user_message
+    assert info.value.line == 6
 
 
 def test_program_too_many_arguments_to_library_function(tmp_path):
     src, path = _program(tmp_path, "    return four_leg_base(cf, 0.1, 0.1, 'h', 0.3, 0.05, 7)\n")
-    with pytest.raises(CompileError) as info:
-        compile_program(src, str(path), search_dirs=(tmp_path,))
-    assert [(d.code, d.span.line, d.span.col) for d in info.value.diagnostics] == [("SD302", 6, 12)]
+    built = build_module(src, str(path), search_dirs=(tmp_path,))
+    assert [(d.code, d.span.line, d.span.col) for d in built.diagnostics if d.is_error] == [("SD302", 6, 12)]
+    with pytest.raises(UserCodeError) as info:
+        compile_program(src, str(path), search_dirs=(tmp_path,)).execute()
+    assert info.value.error_type == "TypeError" and "positional argument" in info.value.user_message
 
 
 def test_program_name_not_in_library(tmp_path):

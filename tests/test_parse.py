@@ -35,8 +35,9 @@ def compile_error(src, filename="t.py"):
 
 
 def errors_of(src, filename="t.py"):
+    """The errors check reports for a snippet (most are helper-only: SD407 is not the point here)."""
     report = check_source(src, filename, probes=0)
-    return [(d.code, d.span.line, d.span.col) for d in report.diagnostics if d.is_error]
+    return [(d.code, d.span.line, d.span.col) for d in report.diagnostics if d.is_error and d.code != "SD407"]
 
 
 SIMPLE = "def f(x: int) -> int:\n    y = x * 2\n    return y + foo\n"
@@ -65,7 +66,8 @@ def test_diagnostic_positions_match_cpython_ast_positions():
 
 def test_positions_after_a_multiline_string():
     src = 'X = """a\nb\nc"""\nY = zz\n'
-    assert errors_of(src) == [("SD301", 4, 5)]
+    # the check error, and the NameError that CPython raises there when the module is imported
+    assert errors_of(src) == [("SD301", 4, 5), ("SD506", 4, 5)]
 
 
 def test_positions_inside_fstring_fields():
@@ -179,7 +181,7 @@ def test_bom_and_crlf_do_not_shift_positions():
 def test_tab_counts_as_one_column():
     src = "def f() -> int:\n\treturn nope\n"
     assert errors_of(src) == [("SD301", 2, 9)]
-    d = compile_error(src).diagnostics[0]
+    d = check_source(src, "t.py", probes=0).diagnostics[0]
     rendered = d.render(src).split("\n")
     bar = rendered[1].index("| ") + 2
     assert rendered[2][bar + 8] == "^"

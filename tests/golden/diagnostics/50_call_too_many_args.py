@@ -1,4 +1,4 @@
-# A library function called with too many positional arguments.
+# expect: SD506 32:12
 # expect: SD302 32:12
 from typing import List
 
@@ -30,3 +30,5 @@ def two_slabs(CF: CoordFrame) -> List[Part]:
         Valid options: [4]
     """
     return slab(CF, 0.5, "flat", 3) + slab(CF)
+# A library function called with too many positional arguments. SD3xx is the check error; the TypeError is raised when
+# the call runs, as in CPython (SD506 from the probe, at the call).

@@ -1,4 +1,4 @@
-# A keyword the library function does not have: the span is the keyword argument.
+# expect: SD506 32:12
 # expect: SD303 32:21
 from typing import List
 
@@ -30,3 +30,5 @@ def two_slabs(CF: CoordFrame) -> List[Part]:
         Valid options: [4]
     """
     return slab(CF, thickness=0.5) + slab(CF)
+# A keyword the library function does not have: the span is the keyword argument. SD3xx is the check error; the TypeError is raised when
+# the call runs, as in CPython (SD506 from the probe, at the call).

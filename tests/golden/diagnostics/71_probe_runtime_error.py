@@ -1,4 +1,4 @@
-# expect: SD506 5:5
+# expect: SD506 15:10
 from typing import List
 
 
