@@ -18,7 +18,7 @@ ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "tests"))
 
 import shapedsl  # noqa: E402
-from differential import FRAMES, cpython_namespace, parameter_sets, run_cpython, run_shapedsl  # noqa: E402
+from differential import cpython_namespace, outcomes  # noqa: E402
 
 
 def main() -> None:
@@ -33,16 +33,9 @@ def main() -> None:
             continue
         accepted += 1
         ns = cpython_namespace(source, str(path))
-        rng = random.Random(path.name)
-        for name, info in lib.functions.items():
-            if info.kind not in ("library", "sampler"):
-                continue
-            sets = parameter_sets(info, rng) if info.kind == "library" else [{}]
-            for kwargs in sets:
-                for frame in FRAMES:
-                    for seed in ((0,) if info.kind == "library" else (0, 1, 7)):
-                        cases += 1
-                        equal += run_cpython(ns, name, frame, kwargs, seed) == run_shapedsl(lib, name, frame, kwargs, seed)
+        for *_, expected, got in outcomes(lib, ns, random.Random(path.name)):
+            cases += 1
+            equal += expected == got
     print(f"corpus: {accepted}/{len(files)} files accepted, {equal}/{cases} cases equal to CPython")
 
 

@@ -103,3 +103,17 @@ def parameter_sets(info, rng: random.Random, n: int = 4):
                 s[p.name] = d
         out.append(s)
     return out
+
+
+def outcomes(lib, ns, rng: random.Random):
+    """Every compared case of one library: (function, kwargs, frame, seed, CPython's outcome,
+    shapedsl's outcome), for each library function and sampler."""
+    for name, info in lib.functions.items():
+        if info.kind not in ("library", "sampler"):
+            continue
+        sets = parameter_sets(info, rng) if info.kind == "library" else [{}]
+        for kwargs in sets:
+            for frame in FRAMES:
+                for seed in ((0,) if info.kind == "library" else (0, 1, 7)):
+                    yield (name, kwargs, frame, seed, run_cpython(ns, name, frame, kwargs, seed),
+                           run_shapedsl(lib, name, frame, kwargs, seed))

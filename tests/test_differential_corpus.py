@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 import shapedsl
-from differential import FRAMES, cpython_namespace, parameter_sets, run_cpython, run_shapedsl
+from differential import cpython_namespace, outcomes
 
 ROOT = Path(__file__).resolve().parent.parent
 CORPUS = sorted((ROOT / "tests" / "corpus").glob("*.py"))
@@ -27,17 +27,9 @@ def test_interpreter_equals_cpython(path: Path):
     ns = cpython_namespace(source, str(path))
     rng = random.Random(path.name)
     compared = 0
-    for name, info in lib.functions.items():
-        if info.kind not in ("library", "sampler"):
-            continue
-        sets = parameter_sets(info, rng) if info.kind == "library" else [{}]
-        for kwargs in sets:
-            for frame in FRAMES:
-                for seed in ((0,) if info.kind == "library" else (0, 1, 7)):
-                    expected = run_cpython(ns, name, frame, kwargs, seed)
-                    got = run_shapedsl(lib, name, frame, kwargs, seed)
-                    assert got == expected, f"{name}({kwargs}) on {frame} seed {seed}"
-                    compared += 1
+    for name, kwargs, frame, seed, expected, got in outcomes(lib, ns, rng):
+        assert got == expected, f"{name}({kwargs}) on {frame} seed {seed}"
+        compared += 1
     assert compared > 0, "no library function was compared"
 
 
