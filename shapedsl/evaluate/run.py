@@ -1,0 +1,245 @@
+"""The resumable driver of ``shapedsl eval``.
+
+Every (system, shape) result is one JSON line appended to ``OUT/progress.jsonl`` (flushed and
+synced) as soon as it is scored, so an interrupted run loses at most the shape in flight: the
+same command again skips what is done.  ``OUT/run.json`` fingerprints what the results depend on
+(library, model file, shape source, selection, time budget, seed); a different run into the same
+folder is refused unless ``restart`` is asked for.  The final outputs (report.json, table.md,
+shapes.csv, sheets/) are rebuilt from all the lines and written atomically.
+"""
+from __future__ import annotations
+
+import hashlib
+import json
+import os
+import time
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Callable, Optional
+
+from shapedsl import __version__
+from shapedsl.diagnostics import ShapeDSLError
+from shapedsl.evaluate import metrics
+from shapedsl.evaluate.data import EvalInputError, HeldOut, exclude_seeds, read_source
+from shapedsl.evaluate.libdir import LibraryDir, load_library_dir
+from shapedsl.evaluate.systems import BASELINES, ModelSystem, Prediction, predict_baseline, system_names
+from shapedsl.validate.report import write_atomic
+from shapedsl.values import Part
+
+RUN_VERSION = 1
+
+
+@dataclass(frozen=True)
+class EvalConfig:
+    library_dir: str
+    shapes: str
+    out: str
+    model: Optional[str] = None
+    category: Optional[str] = None
+    limit: Optional[int] = None
+    time_budget: float = 4.0
+    max_samples: Optional[int] = None
+    baselines: tuple[str, ...] = ()
+    seed: int = 0
+    n_points: Optional[int] = None       # surface points per shape (None: geometry's EVAL_POINTS)
+    sheet_rows: int = 4                  # worst and best shapes per metric on each contact sheet
+    restart: bool = False
+
+
+@dataclass
+class EvalRun:
+    config: EvalConfig
+    library: LibraryDir
+    shapes: list[HeldOut]
+    excluded: int
+    systems: list[str]
+    rows: list[dict] = field(default_factory=list)
+    seconds: float = 0.0
+    model_info: dict = field(default_factory=dict)
+
+
+def _sha256(path: Path) -> str:
+    h = hashlib.sha256()
+    with open(path, "rb") as fh:
+        for chunk in iter(lambda: fh.read(1 << 20), b""):
+            h.update(chunk)
+    return h.hexdigest()
+
+
+def fingerprint(cfg: EvalConfig, lib: LibraryDir) -> dict:
+    """What the per-shape results depend on (baselines are left out: adding one to a finished
+    run scores only the new system)."""
+    src = Path(cfg.shapes)
+    return {
+        "shapedsl_eval": RUN_VERSION, "shapedsl": __version__,
+        "library": str(lib.root.resolve()), "library_sha256": _sha256(lib.library_path),
+        "model": None if cfg.model is None else str(Path(cfg.model).resolve()),
+        "model_sha256": None if cfg.model is None else _sha256(Path(cfg.model)),
+        "shapes": str(src.resolve()), "shapes_size": src.stat().st_size if src.is_file() else None,
+        "category": cfg.category, "limit": cfg.limit, "time_budget": cfg.time_budget,
+        "max_samples": cfg.max_samples, "seed": cfg.seed, "n_points": cfg.n_points,
+    }
+
+
+# ----------------------------------------------------------------- progress lines
+def read_progress(path: Path) -> list[dict]:
+    """The complete lines of a progress file (a line cut short by an interruption is dropped,
+    and the file rewritten without it so later appends start on a fresh line)."""
+    if not path.is_file():
+        return []
+    text = path.read_text(encoding="utf-8", errors="replace")
+    rows, bad = [], False
+    for line in text.splitlines():
+        try:
+            row = json.loads(line)
+        except ValueError:
+            bad = True
+            continue
+        if isinstance(row, dict) and isinstance(row.get("system"), str) and isinstance(row.get("id"), str):
+            rows.append(row)
+        else:
+            bad = True
+    if bad or (text and not text.endswith("\n")):
+        write_atomic(path, "".join(json.dumps(r) + "\n" for r in rows))
+    return rows
+
+
+def append_progress(path: Path, row: dict) -> None:
+    with open(path, "a", encoding="utf-8") as fh:
+        fh.write(json.dumps(row) + "\n")
+        fh.flush()
+        os.fsync(fh.fileno())
+
+
+# ----------------------------------------------------------------- scoring one shape
+def _pct(x: Optional[float]) -> Optional[float]:
+    return None if x is None else round(100.0 * x, 4)
+
+
+def score(shape: HeldOut, pred: Prediction, votes: metrics.Votes, n_points: Optional[int] = None) -> dict:
+    """The per-shape row of a prediction (P/R/F1, F-score and IoU in percent)."""
+    stats = metrics.program_stats(pred.calls, pred.make_parts)
+    sem = metrics.semantic(pred.parts, shape.parts, votes)
+    rec = metrics.reconstruction(shape.parts, pred.parts, n_points=n_points)
+    return {"fns": stats.functions, "fns_no_make_part": stats.functions_no_make_part, "dof": stats.dof,
+            "precision": _pct(sem.precision), "recall": _pct(sem.recall), "f1": _pct(sem.f1),
+            "labelled_parts": sem.labelled, "correct_parts": sem.correct,
+            "fscore": _pct(rec.fscore), "chamfer": round(rec.chamfer, 6), "voxel_iou": _pct(rec.voxel_iou),
+            "objective": None if pred.objective is None else round(pred.objective, 4)}
+
+
+FAILED = {"fns": None, "fns_no_make_part": None, "dof": None, "precision": None, "recall": 0.0, "f1": 0.0,
+          "labelled_parts": 0, "correct_parts": 0, "fscore": 0.0, "chamfer": None, "voxel_iou": 0.0,
+          "objective": None}
+
+
+def _fmt_s(s: float) -> str:
+    s = int(round(s))
+    return f"{s // 3600}h{s % 3600 // 60:02d}m" if s >= 3600 else f"{s // 60}m{s % 60:02d}s"
+
+
+# ----------------------------------------------------------------- the driver
+def prepare(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None) -> EvalRun:
+    """Check the inputs, load the library and the shapes, and choose the systems."""
+    unknown = [b for b in cfg.baselines if b not in BASELINES]
+    if unknown:
+        raise EvalInputError(f"unknown baseline {unknown[0]!r} (known: {', '.join(BASELINES)})")
+    if cfg.model is None and not cfg.baselines:
+        raise EvalInputError("nothing to evaluate: give --model MODEL.pt and/or --baseline make-part")
+    if cfg.limit is not None and cfg.limit < 1:
+        raise EvalInputError(f"--limit must be at least 1, got {cfg.limit}")
+    if not cfg.time_budget > 0:
+        raise EvalInputError(f"--time-budget must be > 0 seconds, got {cfg.time_budget}")
+    if cfg.model is not None and not Path(cfg.model).is_file():
+        raise EvalInputError(f"{cfg.model}: no such model file (train one with `shapedsl train`)")
+    out = Path(cfg.out)
+    if out.exists() and not out.is_dir():
+        raise EvalInputError(f"{out}: exists and is not a directory")
+    lib = load_library_dir(cfg.library_dir, out / "validate", progress=progress is not None)
+    category = cfg.category or lib.category
+    shapes = read_source(cfg.shapes, category)
+    shapes, excluded = exclude_seeds(shapes, lib.seed_shapes)
+    if not shapes:
+        raise EvalInputError(f"{cfg.shapes}: no {category} shapes left once the {len(lib.seed_shapes)} "
+                             f"seed shapes of {cfg.library_dir} (and their PartNet groups) are excluded")
+    if cfg.limit is not None:
+        shapes = shapes[:cfg.limit]
+    return EvalRun(cfg, lib, shapes, excluded, system_names(cfg.model is not None, cfg.baselines))
+
+
+def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
+             model_factory: Optional[Callable[[EvalConfig], object]] = None) -> EvalRun:
+    """Score every selected shape with every system, resuming from ``OUT/progress.jsonl``, then
+    write the outputs.  ``model_factory`` (tests) builds the model system instead of
+    :class:`~shapedsl.evaluate.systems.ModelSystem`."""
+    start = time.perf_counter()
+    say = progress or (lambda s: None)
+    run = prepare(cfg, progress)
+    out = Path(cfg.out)
+    out.mkdir(parents=True, exist_ok=True)
+    fp = fingerprint(cfg, run.library)
+    run_file, prog_file = out / "run.json", out / "progress.jsonl"
+    if run_file.is_file() and not cfg.restart:
+        try:
+            old = json.loads(run_file.read_text(encoding="utf-8")).get("fingerprint")
+        except (OSError, ValueError, AttributeError):
+            old = None
+        if old != fp:
+            changed = sorted(k for k in fp if not isinstance(old, dict) or old.get(k) != fp[k])
+            raise EvalInputError(f"{out}: holds results of a different evaluation (changed: "
+                                 f"{', '.join(changed)}); use another --out or --restart")
+    if cfg.restart and prog_file.exists():
+        prog_file.unlink()
+    write_atomic(run_file, json.dumps({"fingerprint": fp, "config": asdict(cfg)}, indent=1) + "\n")
+    wanted = {s.id for s in run.shapes}
+    done = {(r["system"], r["id"]): r for r in read_progress(prog_file) if r["id"] in wanted}
+    todo = [(name, s) for s in run.shapes for name in run.systems if (name, s.id) not in done]
+    if done:
+        say(f"resuming: {len(done)} results already in {prog_file}, {len(todo)} to go")
+    model = None
+    if "shapedsl" in run.systems and any(n == "shapedsl" for n, _ in todo):
+        model = model_factory(cfg) if model_factory else ModelSystem(cfg.model, cfg.time_budget, cfg.max_samples,
+                                                                      cfg.seed)
+        run.model_info = {"modality": getattr(model, "modality", None), "path": cfg.model}
+    elif cfg.model is not None:
+        run.model_info = {"path": cfg.model}
+    t0 = time.perf_counter()
+    for k, (name, shape) in enumerate(todo, 1):
+        t = time.perf_counter()
+        row = {"system": name, "id": shape.id, "category": shape.category, "parts": len(shape.parts)}
+        try:
+            pred = model.predict(shape) if name == "shapedsl" else predict_baseline(name, shape)
+            row.update(score(shape, pred, run.library.votes, cfg.n_points))
+            row["pred_parts"] = [p.to_json() for p in pred.parts]
+            write_atomic(out / "programs" / name / f"{shape.id}.py", pred.source)
+            row["error"] = None
+        except (KeyboardInterrupt, EvalInputError):
+            raise
+        except Exception as exc:   # a shape the system cannot handle is a scored failure, not the end of the run
+            msg = exc.render() if isinstance(exc, ShapeDSLError) else f"{type(exc).__name__}: {exc}"
+            row.update(FAILED)
+            row.update(pred_parts=[], error=msg.splitlines()[0][:500] if msg else type(exc).__name__)
+        row["seconds"] = round(time.perf_counter() - t, 3)
+        append_progress(prog_file, row)
+        done[(name, shape.id)] = row
+        elapsed = time.perf_counter() - t0
+        eta = elapsed / k * (len(todo) - k)
+        what = f"error: {row['error']}" if row["error"] else (
+            f"F1 {row['f1']:.0f}  F-score {row['fscore']:.1f}  IoU {row['voxel_iou']:.1f}  "
+            f"{row['fns']} fns")
+        say(f"[{k}/{len(todo)}] {name} {shape.id}: {what}  ({row['seconds']:.1f} s; ETA {_fmt_s(eta)})")
+    run.rows = [done[(name, s.id)] for s in run.shapes for name in run.systems]
+    run.seconds = time.perf_counter() - start
+    from shapedsl.evaluate.report import write_outputs
+    write_outputs(run, out)
+    return run
+
+
+def pred_parts(row: dict) -> list[Part]:
+    """The executed parts of a prediction as stored in its progress line."""
+    from shapedsl.geometry.io import part_from_json
+    return [part_from_json(p, i, row["id"]) for i, p in enumerate(row.get("pred_parts") or [])]
+
+
+__all__ = ["EvalConfig", "EvalRun", "FAILED", "append_progress", "fingerprint", "pred_parts", "prepare",
+           "read_progress", "run_eval", "score"]
