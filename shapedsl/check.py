@@ -213,7 +213,11 @@ def _doc_checks(info: FunctionInfo, source: str = "") -> list[Diagnostic]:
     for fld in ("description", "parts", "parameters"):
         if fld not in doc.fields and not (fld == "parameters" and not info.signature.shape_params):
             out.append(error("SD402", doc_span, f"doc-string of '{info.name}' has no '{fld.capitalize()}:' field"))
-    if doc.valid_options is None:
+    for line, problem in doc.problems:
+        out.append(error("SD405", _line_span(source, sp.file, line), f"doc-string of '{info.name}': {problem}",
+                         "write the part counts as a list of integer expressions, e.g. Valid options: [4, 6]; "
+                         "until then the function validates without pruning by part count"))
+    if doc.valid_options is None and not doc.problems:
         out.append(error("SD405", doc_span, f"doc-string of '{info.name}' has no 'Valid options:' line",
                          "list the part counts the function can produce, e.g. Valid options: [4]"))
     names = {p.name for p in info.signature.params}

@@ -202,3 +202,119 @@ def test_valid_options_evaluate_with_parameters():
         for cap in (False, True):
             assert len(lib.call("rails", (1, 1, 1, 0, 0, 0), num_rails=n, has_cap=cap)) in \
                 lib.valid_options("rails", num_rails=n, has_cap=cap)
+
+
+# ------------------------------------------------------------------ issue 10 §2: LLM doc-string forms
+# Each form as LLMs write it, and what must be read from it: (doc, valid options, {param: (range, options)}).
+FORMS = {
+    "google_args_with_types": ('''
+    Description: legs.
+    Parts:
+        legs: the legs.
+        Valid options: [4]
+    Args:
+        leg_width (float): side of a leg, from 0.05 to 0.2.
+        style (str, optional): cross-section; one of "square" or "round". Defaults to "square".
+    ''', ["4"], {"leg_width": ((0.05, 0.2), ()), "style": (None, ("square", "round"))}),
+    "numbered_list": ('''
+    Description: slats.
+    Parts:
+        slats: vertical slats. Valid options: [num_slats]
+    Parameters:
+        1. num_slats (int): how many slats, between 2 and 6.
+        2. slat_width (float): width of one slat, 0.05-0.2 of the frame width.
+    ''', ["num_slats"], {"num_slats": ((2, 6), ()), "slat_width": ((0.05, 0.2), ())}),
+    "bulleted_markdown": ('''
+    **Description:** a shelf unit.
+    **Parts:**
+    - shelves: horizontal boards.
+    - Valid options: [num_shelves + 2].
+    **Parameters:**
+    - `num_shelves` (int): number of shelves, in [1, 5].
+    • `board` (float): board thickness, min 0.02, max 0.1.
+    ''', ["num_shelves + 2"], {"num_shelves": ((1, 5), ()), "board": ((0.02, 0.1), ())}),
+    "valid_options_with_remark": ('''
+    Description: base.
+    Parts:
+        legs, stretchers.
+        Valid options: [4, 6] (6 when has_stretcher is True)
+    Parameters:
+        has_stretcher (bool): adds two stretchers.
+    ''', ["4", "6"], {"has_stretcher": (None, ())}),
+    "valid_options_prose": ('''
+    Description: base.
+    Parts:
+        Valid options: 4 or 6.
+    Parameters:
+        has_stretcher (bool): adds two stretchers.
+    ''', ["4", "6"], {}),
+    "enum_valid_options_under_parameter": ('''
+    Description: a back.
+    Parts:
+        Valid options: [3]
+    Parameters:
+        style (str): the top rail.
+            Valid options: 'flat', 'curved' (curved looks older; "flat" is the default).
+        height (float): share of the frame, ranges from 0.3 up to 0.9.
+    ''', ["3"], {"style": (None, ("flat", "curved")), "height": ((0.3, 0.9), ())}),
+    "enum_bracketed_mixed_quotes": ('''
+    Description: a lamp.
+    Parts:
+        Valid options: [2].
+    Parameters:
+        shade (str): one of ["cone", 'drum', "globe"] (the designer's favourite is 'drum').
+    ''', ["2"], {"shade": (None, ("cone", "drum", "globe"))}),
+    "numpy_style": ('''
+    Description: a table.
+
+    Parts
+    -----
+    top and legs. Valid options: [5]
+
+    Parameters
+    ----------
+    top : float - thickness of the top, at least 0.02 and at most 0.2.
+    ''', ["5"], {"top": ((0.02, 0.2), ())}),
+}
+
+
+@pytest.mark.parametrize("name", sorted(FORMS))
+def test_llm_docstring_form_is_read(name):
+    text, valid, params = FORMS[name]
+    doc = parse_docstring(text, 1)
+    assert [t for t, _ in doc.valid_options] == valid
+    assert not doc.problems
+    for pname, (rng, options) in params.items():
+        assert doc.params[pname].range == rng, pname
+        assert doc.params[pname].options == options, pname
+
+
+def test_unreadable_valid_options_is_a_problem_not_an_exception():
+    doc = parse_docstring("Parts:\n    Valid options: [4, 6 (unclosed\n", 1)
+    assert doc.valid_options is None
+    assert doc.problems == ((2, "cannot read the part counts in 'Valid options: [4, 6 (unclosed'"),)
+
+
+def test_library_with_any_docstring_loads(tmp_path):
+    # load_library never refuses a file for its doc-string; check reports the problem
+    from shapedsl import load_library
+    from shapedsl.check import check_file
+    src = '''from typing import List
+
+def slab(CF: CoordFrame, style: str = "flat") -> List[Part]:
+    """
+    Description: a slab.
+    Parts:
+        Valid options: [one slab, or two]
+    Parameters:
+        style (str): flat or raised (no quotes).
+    """
+    return [make_part("s", CF.width, CF.height, CF.depth, CF.x_pos, CF.y_pos, CF.z_pos)]
+'''
+    p = tmp_path / "lib.py"
+    p.write_text(src)
+    lib = load_library(p)
+    assert lib.valid_options("slab") is None           # validation does not prune by part count
+    assert len(lib.call("slab", (1, 1, 1, 0, 0, 0))) == 1
+    codes = {(d.code, d.span.line) for d in check_file(str(p)).diagnostics if d.is_error}
+    assert codes == {("SD405", 7), ("SD404", 9)}
