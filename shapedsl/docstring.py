@@ -63,19 +63,27 @@ class DocString:
     problems: tuple[tuple[int, str], ...] = ()     # (absolute line, what could not be read)
 
 
-def split_top_level(text: str) -> list[str]:
-    """Split on commas that are not inside brackets or quotes."""
-    out, depth, cur, quote = [], 0, [], None
+def _depths(text: str):
+    """Each character with the bracket depth after it, or None inside a quoted string."""
+    depth, quote = 0, None
     for ch in text:
         if quote:
             quote = None if ch == quote else quote
-        elif ch in "'\"":
+            yield ch, None
+            continue
+        if ch in "'\"":
             quote = ch
-        elif ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-        elif ch == "," and depth == 0:
+            yield ch, None
+            continue
+        depth += (ch in "([{") - (ch in ")]}")
+        yield ch, depth
+
+
+def split_top_level(text: str) -> list[str]:
+    """Split on commas that are not inside brackets or quotes."""
+    out, cur = [], []
+    for ch, depth in _depths(text):
+        if ch == "," and depth == 0:
             out.append("".join(cur))
             cur = []
             continue
@@ -150,21 +158,11 @@ def parse_docstring(doc: str, first_line: int) -> DocString:
     )
 
 
-def _bracketed(text: str, i: int) -> Optional[int]:
-    """Index just past the bracket that closes the one at ``text[i]`` (quotes respected)."""
-    depth, quote = 0, None
-    for j in range(i, len(text)):
-        ch = text[j]
-        if quote:
-            quote = None if ch == quote else quote
-        elif ch in "'\"":
-            quote = ch
-        elif ch in "([{":
-            depth += 1
-        elif ch in ")]}":
-            depth -= 1
-            if depth == 0:
-                return j + 1
+def _bracketed(text: str) -> Optional[int]:
+    """Index just past the bracket that closes the one at ``text[0]`` (quotes respected)."""
+    for j, (ch, depth) in enumerate(_depths(text)):
+        if depth == 0 and ch in ")]}":
+            return j + 1
     return None
 
 
@@ -174,7 +172,7 @@ def read_valid_options(body: str) -> Optional[list[str]]:
     ``[4] - always four``) or a full stop.  None when nothing readable is there."""
     body = body.strip().strip("*`").strip()
     if body.startswith(("[", "(")):
-        end = _bracketed(body, 0)
+        end = _bracketed(body)
         if end is None:
             return None
         body = body[1:end - 1]
@@ -229,7 +227,7 @@ def enum_options(text: str) -> tuple[str, ...]:
     if m:
         rest = text[m.end():].lstrip()
         if rest[:1] in "[({":
-            end = _bracketed(rest, 0)
+            end = _bracketed(rest)
             found = quoted(rest[:end] if end else rest)
         else:
             found = quoted(_outside_parentheses(rest)) or quoted(rest)
