@@ -123,27 +123,38 @@ def check(files, as_json, probes, seed, allow_python):
 @click.option("--seed", default=0, show_default=True, type=int, help="Seed of this run's random generator.")
 def run(file, function, frame, param, seed):
     """Run a program (or one library function) and print its parts as JSON."""
-    import ast
-
+    from shapedsl.arguments import check_arguments, frame_from_cli, parse_cli_value
     from shapedsl.library import load_library, load_program
-    from shapedsl.values import CoordFrame
     kwargs = {}
     for item in param:
         if "=" not in item:
-            _fail(f"--param expects name=value, got {item!r}")
+            _fail(f"--param expects name=value, got {item[:60]!r}")
         k, v = item.split("=", 1)
+        k = k.strip()
+        if k in kwargs:
+            _fail(f"--param {k} is given twice")
         try:
-            kwargs[k.strip()] = ast.literal_eval(v.strip())
-        except (ValueError, SyntaxError):
-            kwargs[k.strip()] = v.strip()
+            kwargs[k] = parse_cli_value(v)
+        except ValueError as exc:
+            _fail(f"--param {k}: {exc}")
     if function is None:
+        if kwargs:
+            _fail("--param needs --function (a program takes no parameters)")
         parts = load_program(file).execute(seed=seed)
     else:
         try:
-            cf = CoordFrame(*[float(x) for x in frame.split(",")])
-        except (ValueError, TypeError):
-            _fail(f"--frame expects six comma-separated numbers, got {frame!r}")
-        parts = load_library(file).call(function, cf, seed=seed, **kwargs)
+            cf = frame_from_cli(frame)
+        except ValueError as exc:
+            _fail(f"--frame {frame!r}: {exc}")
+        lib = load_library(file)
+        info = lib.functions.get(function)
+        if info is not None and info.kind == "library":
+            try:
+                for w in check_arguments(info, (), kwargs):
+                    click.echo(f"shapedsl: warning: {w}", err=True)
+            except ShapeDSLError as exc:
+                _fail(f"--param: {exc}")
+        parts = lib.call(function, cf, seed=seed, **kwargs)
     click.echo(json.dumps({"parts": [p.to_json() for p in parts]}, indent=1))
 
 

@@ -372,6 +372,9 @@ class Library:
         call_args = list(args)
         if cf is not None:
             call_args.insert(0, to_frame(cf))
+        if info.kind == "library":        # the typed signature, before any library code runs
+            from shapedsl.arguments import check_arguments
+            check_arguments(info, call_args[1:], kwargs)
         result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
         return validate_parts(result, f"{name}()", info.span, limits or self.limits)
 

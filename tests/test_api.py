@@ -308,13 +308,48 @@ def test_user_raise_keeps_class_and_message():
 
 
 def test_argument_errors_at_the_api_boundary(lib):
-    with pytest.raises(UserCodeError) as info:
+    from shapedsl.arguments import ArgumentError
+    with pytest.raises(ArgumentError) as info:
         lib.call("slats", CF, bogus=1)
-    assert info.value.error_type == "TypeError"
-    # the error is not in any source line: it must not claim line 1 of a file called '<input>'
-    assert info.value.span is None or info.value.span.file == "slats.py"
+    assert "has no parameter 'bogus' (its parameters are: num_slats, gap, style, has_rail)" in str(info.value)
+    # the error points at the function's definition in its own file
+    assert {d.span.file for d in info.value.diagnostics} == {"slats.py"}
     with pytest.raises(ShapeDSLError):
         lib.call("no_such_function", CF)
+    # a helper is not held to a library signature: CPython's TypeError from the interpreter
+    with pytest.raises(UserCodeError) as uinfo:
+        compile_library("def f(x: int) -> int:\n    return x\n", "h.py").call_raw("f", bogus=1)
+    assert uinfo.value.error_type == "TypeError"
+
+
+@pytest.mark.parametrize("kwargs, message", [
+    ({"num_slats": "four"}, "parameter 'num_slats' expects int, got str 'four'"),
+    ({"num_slats": 4.0}, "parameter 'num_slats' expects int, got float 4.0"),
+    ({"num_slats": True}, "parameter 'num_slats' expects int, got bool True"),
+    ({"gap": "0.1"}, "parameter 'gap' expects float, got str '0.1'"),
+    ({"gap": float("nan")}, "parameter 'gap' must be a finite number, got nan"),
+    ({"gap": float("inf")}, "parameter 'gap' must be a finite number, got inf"),
+    ({"style": "wavy"}, "parameter 'style' must be one of 'flat', 'thin', got 'wavy'"),
+    ({"has_rail": 1}, "parameter 'has_rail' expects bool, got int 1"),
+])
+def test_arguments_are_checked_against_the_typed_signature(lib, kwargs, message):
+    from shapedsl.arguments import ArgumentError
+    with pytest.raises(ArgumentError) as info:
+        lib.call("slats", CF, **kwargs)
+    assert message in str(info.value)
+    (d,) = info.value.diagnostics
+    assert d.code == "SD304" and d.span.line == next(p.span.line for p in lib.functions["slats"].defn.params
+                                                       if p.name == next(iter(kwargs)))
+
+
+def test_out_of_range_numbers_pass_through_the_api(lib):
+    from shapedsl.arguments import check_arguments
+    info = lib.functions["slats"]
+    lo, hi = info.signature.params[1].range
+    assert check_arguments(info, (), {"num_slats": int(hi) + 3}) == \
+        [f"slats(): num_slats={int(hi) + 3} is outside its documented range [{lo:g}, {hi:g}]"]
+    assert check_arguments(info, (), {"gap": 0.15}) == []
+    assert len(lib.call("slats", CF, num_slats=int(hi) + 3)) == int(hi) + 3     # allowed through
 
 
 def test_resource_limit_errors():

@@ -210,3 +210,41 @@ def test_real_subprocess(broken):
     js = subprocess.run(cmd + ["check", "--json", "--probes", "0", str(broken)], capture_output=True, text=True,
                         timeout=60, cwd=ROOT)
     assert json.loads(js.stdout)["shapedsl_check"] == 1
+
+
+# ------------------------------------------------------------------ issue 10 §6: parameters at the boundary
+CHAIR_LIB = str(ROOT / "examples" / "chair" / "library.py")
+
+
+@pytest.mark.parametrize("args, message", [
+    (["-p", "leg_widht=0.1"], "has no parameter 'leg_widht' (its parameters are: leg_width, leg_depth"),
+    (["-p", "leg_width=0.1", "-p", "leg_width=0.2"], "--param leg_width is given twice"),
+    (["-p", "leg_width=thick"], "parameter 'leg_width' expects float, got str 'thick'"),
+    (["-p", "leg_width=nan"], "parameter 'leg_width' must be a finite number, got nan"),
+    (["-p", "leg_width=-inf"], "parameter 'leg_width' must be a finite number, got -inf"),
+    (["-p", "stretcher_style=wavy"], "parameter 'stretcher_style' must be one of 'none', 'side', 'h', 'box'"),
+    (["-p", "leg_width=" + "[" * 100_000], "value longer than 1000 characters"),
+    (["-p", "leg_width=[[[[[[1]]]]]]"], "parameter values are numbers, True/False or strings"),
+    (["-p", "leg_width=" + "(" * 500 + ")" * 500], "parameter values are numbers, True/False or strings"),
+    (["-p", "leg_width=" + "1" * 5000], "value longer than 1000 characters"),
+    (["--frame", "0,1,1,0,0,0"], "--frame '0,1,1,0,0,0': width must be > 0, got 0"),
+    (["--frame", "1,1,1,0,nan,0"], "y_pos must be finite"),
+])
+def test_run_parameters_are_checked_before_the_code_runs(args, message):
+    result = invoke("run", CHAIR_LIB, "-f", "four_leg_base", *args)
+    assert result.exit_code == 2, result.output
+    assert message in result.output
+    assert "part 0" not in result.output
+    no_traceback(result.output)
+
+
+def test_run_cli_values_are_literals_and_out_of_range_is_a_warning():
+    result = invoke("run", CHAIR_LIB, "-f", "four_leg_base", "-p", "stretcher_style=none", "-p", "leg_width=0.5")
+    assert result.exit_code == 0, result.output
+    assert "warning: four_leg_base(): leg_width=0.5 is outside its documented range [0.04, 0.3]" in result.output
+    assert len(json.loads(result.output[result.output.index("{"):])["parts"]) == 4
+    lib = str(ROOT / "examples" / "chair" / "library.py")
+    result = invoke("run", lib, "-f", "ladder_back", "-p", "num_rungs=4")
+    assert result.exit_code == 0, result.output
+    result = invoke("run", lib, "-f", "ladder_back", "-p", "num_rungs=four")
+    assert result.exit_code == 2 and "parameter 'num_rungs' expects int, got str 'four'" in result.output
