@@ -15,6 +15,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.boxes import FIELDS, SIZE, bounds
 from shapedsl.diagnostics import ShapeDSLError
 
 #: How to install what the geometry stage needs beyond the core dependencies.
@@ -69,8 +70,8 @@ def part_name(part: Any, index: int) -> str:
 
 
 def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
-    """Validate ``parts`` and return them as an ``(n, 6)`` float64 array of
-    ``(x_pos, y_pos, z_pos, width, height, depth)`` rows: box centres then sizes.
+    """Validate ``parts`` and return them as an ``(n, 6)`` float64 box array in the one layout
+    of :mod:`shapedsl.boxes` (``(width, height, depth, x_pos, y_pos, z_pos)``: size, then centre).
 
     Raises :class:`EmptyShapeError` for no parts and :class:`DegeneratePartError` for a size
     <= 0 or a non-finite number (naming the first bad part).
@@ -81,8 +82,7 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
     rows = np.empty((len(parts), 6), dtype=np.float64)
     for i, p in enumerate(parts):
         try:
-            row = (p.x_pos, p.y_pos, p.z_pos, p.width, p.height, p.depth)
-            rows[i] = [float(v) for v in row]
+            rows[i] = [float(getattr(p, f)) for f in FIELDS]
         except (AttributeError, TypeError, ValueError):
             raise GeometryInputError(f"{what}: item {i} is a {type(p).__name__}, not a Part "
                                      "with numeric sizes and position") from None
@@ -91,20 +91,17 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
         i = int(np.flatnonzero(bad)[0])
         raise DegeneratePartError(f"{what}: {part_name(parts[i], i)} has a non-finite size or "
                                   f"position {tuple(rows[i])}")
-    flat = (rows[:, 3:] <= 0).any(axis=1)
+    flat = (rows[:, SIZE] <= 0).any(axis=1)
     if flat.any():
         i = int(np.flatnonzero(flat)[0])
-        w, h, d = rows[i, 3:]
+        w, h, d = rows[i, SIZE]
         raise DegeneratePartError(f"{what}: {part_name(parts[i], i)} is degenerate: size "
                                   f"(width, height, depth) = ({w:g}, {h:g}, {d:g}); every size must be > 0"
                                   + (f" ({int(flat.sum()) - 1} more degenerate parts)" if flat.sum() > 1 else ""))
     return rows
 
 
-def box_bounds(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Per-box min and max corners, each ``(n, 3)``."""
-    half = boxes[:, 3:] / 2
-    return boxes[:, :3] - half, boxes[:, :3] + half
+box_bounds = bounds  # per-box min and max corners, each (n, 3)
 
 
 def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:

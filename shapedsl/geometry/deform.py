@@ -27,6 +27,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.boxes import CENTER, SIZE
 from shapedsl.geometry._common import (GeometryError, GeometryInputError, PartCountMismatchError,
                                        atomic_write, part_boxes, require)
 from shapedsl.values import Part
@@ -60,7 +61,7 @@ def _weights(v: np.ndarray, centre: np.ndarray, half: np.ndarray, power: float, 
 
 def deform_vertices(vertices: np.ndarray, src: np.ndarray, dst: np.ndarray,
                     power: float = DEFAULT_POWER, tol: Optional[float] = None) -> np.ndarray:
-    """:func:`deform_mesh` on box arrays ``(P, 6)`` (centres, sizes)."""
+    """:func:`deform_mesh` on ``(P, 6)`` box arrays (:mod:`shapedsl.boxes`)."""
     v = np.asarray(vertices, dtype=np.float64)
     if v.ndim != 2 or v.shape[1] != 3:
         raise GeometryError(f"vertices must be an (n, 3) array, got shape {v.shape}")
@@ -68,8 +69,8 @@ def deform_vertices(vertices: np.ndarray, src: np.ndarray, dst: np.ndarray,
         raise GeometryError("vertices must be finite")
     if tol is None:
         tol = 1e-9 * max(1.0, float(np.abs(src).max()))
-    c, s = src[:, :3], src[:, 3:]
-    c2, s2 = dst[:, :3], dst[:, 3:]
+    c, s = src[:, CENTER], src[:, SIZE]
+    c2, s2 = dst[:, CENTER], dst[:, SIZE]
     out = np.empty_like(v)
     for start in range(0, len(v), CHUNK):
         chunk = v[start:start + CHUNK]

@@ -22,8 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
-import numpy as np
-
+from shapedsl.boxes import normalisation
 from shapedsl.geometry._common import GeometryInputError, part_boxes
 from shapedsl.values import Part
 
@@ -66,18 +65,17 @@ def restore_scale(parts: Sequence[Part], normalization: Optional[Normalization])
 
 
 def normalise(parts: Sequence[Part]) -> tuple[list[Part], Normalization]:
-    """Normalise as the seed format does: bounding box centred at the origin and the farthest
-    box corner at radius 1.  Returns the parts and the transform that restores them."""
-    boxes = part_boxes(parts)
-    lo = (boxes[:, :3] - boxes[:, 3:] / 2).min(axis=0)
-    hi = (boxes[:, :3] + boxes[:, 3:] / 2).max(axis=0)
-    mid = (lo + hi) / 2
-    radius = float(np.linalg.norm(np.maximum(np.abs(lo - mid), np.abs(hi - mid))))
-    scale = 1.0 / radius
-    out = [Part(p.width * scale, p.height * scale, p.depth * scale, (p.x_pos - mid[0]) * scale,
-                (p.y_pos - mid[1]) * scale, (p.z_pos - mid[2]) * scale, name=p.name, origin=p.origin)
+    """Normalise as the seed format does (:func:`shapedsl.boxes.normalisation`: bounding box
+    centred at the origin, farthest part corner at radius 1).  Returns the parts and the
+    transform that restores them."""
+    try:
+        (mx, my, mz), scale = normalisation(part_boxes(parts))
+    except ValueError as exc:
+        raise GeometryInputError(str(exc)) from None
+    out = [Part(p.width * scale, p.height * scale, p.depth * scale, (p.x_pos - mx) * scale,
+                (p.y_pos - my) * scale, (p.z_pos - mz) * scale, name=p.name, origin=p.origin)
            for p in parts]
-    return out, Normalization((float(mid[0]), float(mid[1]), float(mid[2])), scale)
+    return out, Normalization((mx, my, mz), scale)
 
 
 # ------------------------------------------------------------------ JSON

@@ -26,6 +26,7 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.boxes import CENTER, SIZE
 from shapedsl.geometry._boolean import run_union
 from shapedsl.geometry._common import GeometryError, atomic_write, part_boxes, require
 from shapedsl.geometry.io import Normalization, restore_scale
@@ -105,7 +106,7 @@ def box_mesh(center: Sequence[float], size: Sequence[float]) -> tuple[np.ndarray
 def part_meshes(parts: Sequence[Part]) -> list[tuple[np.ndarray, np.ndarray]]:
     """One closed box mesh ``(vertices (8, 3), faces (12, 3))`` per part."""
     boxes = part_boxes(parts)
-    return [box_mesh(b[:3], b[3:]) for b in boxes]
+    return [box_mesh(b[CENTER], b[SIZE]) for b in boxes]
 
 
 def union_mesh(parts: Sequence[Part], isolate: bool = False, timeout: Optional[float] = None) -> UnionMesh:

@@ -27,6 +27,10 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence, Union
 
+import numpy as np
+
+from shapedsl import boxes
+from shapedsl.boxes import normalisation
 from shapedsl.diagnostics import ShapeDSLError
 
 Vec3 = tuple[float, float, float]
@@ -110,27 +114,19 @@ def bounds(parts: Sequence[SeedPart]) -> tuple[Vec3, Vec3]:
     return lo, hi  # type: ignore[return-value]
 
 
-def corner_radius(parts: Sequence[SeedPart], center: Sequence[float] = (0.0, 0.0, 0.0)) -> float:
-    """The distance from ``center`` to the farthest corner of any part box."""
-    return max(math.hypot(*(abs(c - o) + s / 2 for c, s, o in zip(p.center, p.size, center)))
-               for p in parts)
+def box_array(parts: Sequence[SeedPart]) -> np.ndarray:
+    """The parts as an ``(n, 6)`` box array (:mod:`shapedsl.boxes`: size, then centre)."""
+    return boxes.make([p.center for p in parts], [p.size for p in parts]) if parts else np.empty((0, 6))
 
 
 def normalise(parts: Sequence[SeedPart], ndigits: int | None = NDIGITS
               ) -> tuple[tuple[SeedPart, ...], Vec3, float]:
-    """Centre the parts' bounding box at the origin and scale so that the farthest corner of any
-    part box lies at radius 1 (a bounding-box corner need not be a part corner).  Returns
+    """Normalise by the one rule of :func:`shapedsl.boxes.normalisation` (bounding box centred
+    at the origin, the farthest corner of any part box at radius 1).  Returns
     ``(parts, center, scale)`` with ``original = stored / scale + center``.  Stored values are
     rounded to ``ndigits`` decimals (None: not rounded); a size that would round to 0 is kept
     unrounded.  Order and every other field are kept."""
-    if not parts:
-        raise ValueError("cannot normalise a shape with no parts")
-    lo, hi = bounds(parts)
-    center: Vec3 = tuple((a + b) / 2 for a, b in zip(lo, hi))  # type: ignore[assignment]
-    radius = corner_radius(parts, center)
-    if not radius > 0 or not math.isfinite(radius):
-        raise ValueError(f"cannot normalise: farthest corner at radius {radius}")
-    scale = 1.0 / radius
+    center, scale = normalisation(box_array(parts))
     out = []
     for p in parts:
         c = tuple(_round((v - o) * scale, ndigits) for v, o in zip(p.center, center))
@@ -487,9 +483,8 @@ def read_shape(path: str | os.PathLike[str], max_parts: int = DEFAULT_MAX_PARTS,
     if scale <= 0:
         raise where.error(f"normalization: scale is {scale} (must be > 0)")
     if check_normalised:
-        lo, hi = bounds(parts)
-        mid = max(abs(a + b) / 2 for a, b in zip(lo, hi))
-        radius = corner_radius(parts)
+        centre, inverse = normalisation(box_array(parts))
+        mid, radius = max(abs(v) for v in centre), 1.0 / inverse
         if mid > tolerance or abs(radius - 1) > tolerance:
             raise where.error(
                 f"parts are not normalised: bounding box centred {mid:.4g} from the origin, "

@@ -5,6 +5,8 @@ import math
 import numba
 import numpy as np
 
+from shapedsl.boxes import D, H, W, X, Y, Z  # the (n, 6) layout: size, then centre
+
 
 @numba.njit(cache=True)
 def _corners(boxes):
@@ -14,9 +16,9 @@ def _corners(boxes):
         for sx in (-0.5, 0.5):
             for sy in (-0.5, 0.5):
                 for sz in (-0.5, 0.5):
-                    c[i, k, 0] = boxes[i, 3] + sx * boxes[i, 0]
-                    c[i, k, 1] = boxes[i, 4] + sy * boxes[i, 1]
-                    c[i, k, 2] = boxes[i, 5] + sz * boxes[i, 2]
+                    c[i, k, 0] = boxes[i, X] + sx * boxes[i, W]
+                    c[i, k, 1] = boxes[i, Y] + sy * boxes[i, H]
+                    c[i, k, 2] = boxes[i, Z] + sz * boxes[i, D]
                     k += 1
     return c
 

@@ -11,7 +11,7 @@ only if they have the same number of cuboids; then an optimal one-to-one assignm
 the summed distance, the match is invalid if any assigned distance exceeds the threshold
 (0.25 in the shape's unit-sphere frame), and its error is the mean assigned distance.
 
-Boxes are arrays of rows ``(w, h, d, x, y, z)`` (size, then centre).  :func:`match_batch` is the
+Boxes are ``(n, 6)`` arrays in the layout of :mod:`shapedsl.boxes` (size, then centre).  :func:`match_batch` is the
 numba kernel used by validation and recognition; :func:`match_reference` is the plain
 numpy + scipy version it is tested against.
 """
@@ -21,13 +21,15 @@ import math
 
 import numpy as np
 
+from shapedsl.boxes import CENTER, SIZE
+
 INVALID = math.inf
 _SIGNS = np.array([[sx, sy, sz] for sx in (-0.5, 0.5) for sy in (-0.5, 0.5) for sz in (-0.5, 0.5)])
 
 
 def corners(boxes: np.ndarray) -> np.ndarray:
     boxes = np.asarray(boxes, dtype=np.float64).reshape(-1, 6)
-    return boxes[:, None, 3:6] + _SIGNS[None, :, :] * boxes[:, None, 0:3]
+    return boxes[:, None, CENTER] + _SIGNS[None, :, :] * boxes[:, None, SIZE]
 
 
 def cost_matrix(pred: np.ndarray, target: np.ndarray) -> np.ndarray:

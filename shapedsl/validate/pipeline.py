@@ -49,7 +49,7 @@ class Group:
     shape_id: str
     indices: tuple[int, ...]
     frame: tuple[float, ...]        # (w, h, d, x, y, z)
-    target: np.ndarray              # (n, 6) rows size + centre
+    target: np.ndarray              # (n, 6) box array (shapedsl.boxes layout)
 
 
 @dataclass

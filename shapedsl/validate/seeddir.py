@@ -9,7 +9,7 @@ from pathlib import Path
 import numpy as np
 
 from shapedsl.diagnostics import ShapeDSLError
-from shapedsl.seeds.importers import Shape, read_shape
+from shapedsl.seeds.importers import Shape, box_array, read_shape
 from shapedsl.values import Part
 
 _K = re.compile(r"^\d+$")
@@ -24,7 +24,7 @@ class SeedShape:
     id: str
     shape: Shape
     parts: tuple[Part, ...]          # as shapedsl Parts (label = name), in file order
-    boxes: np.ndarray                # (n, 6): size (w, h, d) then centre (x, y, z)
+    boxes: np.ndarray                # (n, 6) box array (shapedsl.boxes layout)
     path: Path
 
 
@@ -63,7 +63,7 @@ def load_seed_dir(root: str | Path) -> SeedDir:
         if shape.id in shapes:
             raise SeedDirError(f"{path}: duplicate shape id {shape.id!r}")
         parts = tuple(Part(*p.size, *p.center, name=p.label) for p in shape.parts)
-        boxes = np.array([tuple(p.size) + tuple(p.center) for p in shape.parts], dtype=np.float64)
+        boxes = box_array(shape.parts)
         shapes[shape.id] = SeedShape(shape.id, shape, parts, boxes, path)
     if not shapes:
         raise SeedDirError(f"{shapes_dir}: no shape files (*.json)")

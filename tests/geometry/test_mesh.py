@@ -59,13 +59,25 @@ def test_overlapping_boxes_volume_matches_inclusion_exclusion():
     assert um.volume == pytest.approx(exact_union_volume(parts), rel=1e-9)
 
 
+def welded_parts(parts):
+    """The parts after the documented weld (planes within WELD * r are made one)."""
+    from shapedsl.boxes import bounds, from_bounds
+    from shapedsl.geometry._boolean import WELD, shape_radius, weld
+    from shapedsl.geometry._common import part_boxes
+    lo, hi = bounds(part_boxes(parts))
+    lo, hi = weld(lo, hi, WELD * shape_radius(lo, hi))
+    return [Part(*row) for row in from_bounds(lo, hi)]
+
+
 def test_random_overlaps_match_exact_volume():
     rng = np.random.default_rng(7)
     for _ in range(5):
         parts = [Part(*rng.uniform(0.1, 0.8, 3), *rng.uniform(-0.5, 0.5, 3)) for _ in range(8)]
         um = union_mesh(parts)
         assert_watertight(um)
-        assert um.volume == pytest.approx(exact_union_volume(parts), rel=1e-9)
+        # exact for the welded boxes; within the weld tolerance of the boxes as given
+        assert um.volume == pytest.approx(exact_union_volume(welded_parts(parts)), rel=1e-9)
+        assert um.volume == pytest.approx(exact_union_volume(parts), rel=1e-3)
 
 
 def test_chair_union(chair_parts):
@@ -88,8 +100,10 @@ def test_chair_union(chair_parts):
 def test_touching_nested_identical(parts, volume):
     um = union_mesh(parts)
     assert_watertight(um)
-    # edge-only contacts keep the grown union (a neck 2e-9 wide): volume exact to ~1e-8
-    assert um.volume == pytest.approx(volume, rel=1e-7)
+    # edge- and corner-only contacts are joined by a neck: those two boxes are enlarged by
+    # NECK * r (r = half the bounding-box diagonal), which bounds the volume they add
+    from shapedsl.geometry._boolean import NECK
+    assert um.volume == pytest.approx(volume, rel=2 * 6 * NECK * 1.5)
 
 
 def test_touching_faces_merge_without_interior_faces():
