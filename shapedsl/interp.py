@@ -27,6 +27,7 @@ _ALLOCATED = (list, tuple, dict, str)
 _PY_ERRORS = (ArithmeticError, ValueError, TypeError, LookupError, AttributeError, AssertionError,
               NameError, RuntimeError)
 _BREAK, _CONTINUE, _RETURN = object(), object(), object()
+_UNSEEDED = object()
 
 
 class _Raised(Exception):
@@ -74,12 +75,47 @@ def _pyerr(exc: BaseException, span: Span) -> _Raised:
     return _Raised(type(exc).__name__, str(exc), span)
 
 
+def unbound_error(name: str, depth: int, span: Span) -> _Raised:
+    """Reading a local (``depth`` 0) or enclosing variable that has no value yet."""
+    if depth == 0:
+        return _Raised("UnboundLocalError", f"cannot access local variable '{name}' "
+                       "where it is not associated with a value", span)
+    return _Raised("NameError", f"cannot access free variable '{name}' where it is not "
+                   "associated with a value in enclosing scope", span)
+
+
+def bind_args(fn: UserFunction, args: list, kwargs: dict, span: Span) -> dict:
+    """Bind a call's arguments to ``fn``'s parameters (defaults filled in), as CPython does,
+    raising its TypeError for a bad call."""
+    d = fn.defn
+    params = d.params
+    if len(args) > len(params):
+        raise _Raised("TypeError", f"{d.name}() takes {len(params)} positional argument"
+                      f"{'s' if len(params) != 1 else ''} but {len(args)} were given", span)
+    bound = {p.name: a for p, a in zip(params, args)}
+    for k, v in kwargs.items():
+        if not any(p.name == k for p in params):
+            raise _Raised("TypeError", f"{d.name}() got an unexpected keyword argument '{k}'", span)
+        if k in bound:
+            raise _Raised("TypeError", f"{d.name}() got multiple values for argument '{k}'", span)
+        bound[k] = v
+    n_required = len(params) - len(fn.defaults)
+    missing = [p.name for p in params[:n_required] if p.name not in bound]
+    if missing:
+        raise _Raised("TypeError", f"{d.name}() missing {len(missing)} required positional argument"
+                      f"{'s' if len(missing) > 1 else ''}: " + " and ".join(f"'{m}'" for m in missing), span)
+    for p, default in zip(params[n_required:], fn.defaults):
+        bound.setdefault(p.name, default)
+    return bound
+
+
 class Interpreter:
     """One run: a call of a library function, a program or a sampler, under ``limits``."""
 
     def __init__(self, limits: Limits = DEFAULT_LIMITS, seed: Optional[int] = 0):
         self.limits = limits
-        self.rng = random.Random(seed) if seed is not None else None
+        self._seed = seed
+        self._rng = _UNSEEDED                 # made on first use: seeding costs ~9 us a call
         self.steps = 0
         self.cells = 0
         self.next_check = 1024
@@ -92,6 +128,12 @@ class Interpreter:
         self.trace: Optional[list] = None     # (function, bound arguments, result) of outermost library calls
         self.span: Optional[Span] = None      # the statement running; None before the first
         self.retval: Any = None
+
+    @property
+    def rng(self) -> Optional[random.Random]:
+        if self._rng is _UNSEEDED:
+            self._rng = random.Random(self._seed) if self._seed is not None else None
+        return self._rng
 
     # ------------------------------------------------------------ budget (used by builtins too)
     def charge(self, n: int = 1) -> None:
@@ -188,24 +230,7 @@ class Interpreter:
 
     def call_user(self, fn: UserFunction, args: list, kwargs: dict, span: Span):
         d = fn.defn
-        params = d.params
-        if len(args) > len(params):
-            raise _Raised("TypeError", f"{d.name}() takes {len(params)} positional argument"
-                          f"{'s' if len(params) != 1 else ''} but {len(args)} were given", span)
-        bound = {p.name: a for p, a in zip(params, args)}
-        for k, v in kwargs.items():
-            if not any(p.name == k for p in params):
-                raise _Raised("TypeError", f"{d.name}() got an unexpected keyword argument '{k}'", span)
-            if k in bound:
-                raise _Raised("TypeError", f"{d.name}() got multiple values for argument '{k}'", span)
-            bound[k] = v
-        n_required = len(params) - len(fn.defaults)
-        missing = [p.name for p in params[:n_required] if p.name not in bound]
-        if missing:
-            raise _Raised("TypeError", f"{d.name}() missing {len(missing)} required positional argument"
-                          f"{'s' if len(missing) > 1 else ''}: " + " and ".join(f"'{m}'" for m in missing), span)
-        for p, default in zip(params[n_required:], fn.defaults):
-            bound.setdefault(p.name, default)
+        bound = bind_args(fn, args, kwargs, span)
         self.depth += 1
         if self.depth > self.limits.call_depth:
             self.depth -= 1
@@ -328,14 +353,17 @@ class Interpreter:
             raise _Raised("AssertionError", "" if msg is None else self._str(msg, st.span), st.span)
 
     def s_Raise(self, st: ir.Raise):
-        args = [self.eval(a) for a in st.args]
+        raise self.user_exception(st.exc_class, [self.eval(a) for a in st.args], st.span)
+
+    def user_exception(self, exc_class: str, args: list, span: Span) -> _Raised:
+        """What ``raise exc_class(*args)`` raises."""
         for a in args:
             self.deep_check(a)
         try:
-            message = str(getattr(_py, st.exc_class)(*args))
+            message = str(getattr(_py, exc_class)(*args))
         except _PY_ERRORS as exc:
-            raise _pyerr(exc, st.span) from None
-        raise _Raised(st.exc_class, message, st.span)
+            raise _pyerr(exc, span) from None
+        return _Raised(exc_class, message, span)
 
     def s_FunctionDef(self, st: ir.FunctionDef):
         self.env.vars[st.name] = self.make_function(st, ModuleState(None, self.globals), self.env)
@@ -349,31 +377,37 @@ class Interpreter:
             else:
                 self.env.vars[t.id] = value
         elif kind is ir.TupleTarget:
-            n = len(t.elts)
-            if isinstance(value, (list, tuple)):
-                items = value
-            else:
-                try:
-                    items = list(B.iterate(self, value))
-                except TypeError:
-                    raise _Raised("TypeError", f"cannot unpack non-iterable {type(value).__name__} object", t.span)
-            if len(items) != n:
-                msg = (f"too many values to unpack (expected {n})" if len(items) > n
-                       else f"not enough values to unpack (expected {n}, got {len(items)})")
-                raise _Raised("ValueError", msg, t.span)
-            for sub, v in zip(t.elts, items):
+            for sub, v in zip(t.elts, self.unpack(value, len(t.elts), t.span)):
                 self.assign(sub, v)
         else:  # Subscript
-            container, index = self.eval(t.value), self.eval(t.index)
+            self.setitem(self.eval(t.value), self.eval(t.index), value, t.span)
+
+    def unpack(self, value, n: int, span: Span):
+        """The ``n`` items of ``a, b = value``, or CPython's error."""
+        if isinstance(value, (list, tuple)):
+            items = value
+        else:
             try:
-                if type(container) is list or type(container) is dict:
-                    container[index] = value
-                    if type(container) is dict:
-                        check_size(container, self.limits)
-                else:
-                    raise TypeError(f"'{type(container).__name__}' object does not support item assignment")
-            except _PY_ERRORS as exc:
-                raise _pyerr(exc, t.span) from None
+                items = list(B.iterate(self, value))
+            except TypeError:
+                raise _Raised("TypeError", f"cannot unpack non-iterable {type(value).__name__} object", span)
+        if len(items) != n:
+            msg = (f"too many values to unpack (expected {n})" if len(items) > n
+                   else f"not enough values to unpack (expected {n}, got {len(items)})")
+            raise _Raised("ValueError", msg, span)
+        return items
+
+    def setitem(self, container, index, value, span: Span) -> None:
+        """``container[index] = value``: lists and dicts only."""
+        try:
+            if type(container) is list or type(container) is dict:
+                container[index] = value
+                if type(container) is dict:
+                    check_size(container, self.limits)
+            else:
+                raise TypeError(f"'{type(container).__name__}' object does not support item assignment")
+        except _PY_ERRORS as exc:
+            raise _pyerr(exc, span) from None
 
     # ------------------------------------------------------------ expressions
     def eval(self, node):
@@ -404,11 +438,7 @@ class Interpreter:
             try:
                 return env.vars[node.id]
             except KeyError:
-                if node.depth == 0:
-                    raise _Raised("UnboundLocalError", f"cannot access local variable '{node.id}' "
-                                  "where it is not associated with a value", node.span) from None
-                raise _Raised("NameError", f"cannot access free variable '{node.id}' where it is not "
-                              "associated with a value in enclosing scope", node.span) from None
+                raise unbound_error(node.id, node.depth, node.span) from None
         if scope is Scope.GLOBAL:
             try:
                 return self.globals[node.id]
@@ -504,23 +534,27 @@ class Interpreter:
                 else:
                     args = [self.eval(a) for a in node.args]
                     kwargs = {k.name: self.eval(k.value) for k in node.keywords}
-                    try:
-                        result = impl(self, recv, args, kwargs)
-                        if result is None and type(recv) is list and f.attr in ("append", "insert"):
-                            self.cells += 1
-                        elif result is None and type(recv) is list and f.attr == "extend" and args \
-                                and hasattr(args[0], "__len__"):
-                            self.cells += len(args[0])
-                        return self.alloc(result)
-                    except (_Raised, LimitExceeded):
-                        raise
-                    except _PY_ERRORS as exc:
-                        raise _pyerr(exc, node.span) from None
+                    return self.call_method(impl, recv, f.attr, args, kwargs, node.span)
         else:
             fn = self.eval(f)
         args = [self.eval(a) for a in node.args]
         kwargs = {k.name: self.eval(k.value) for k in node.keywords}
         return self.call_value(fn, args, kwargs, node.span)
+
+    def call_method(self, impl, recv, attr: str, args: list, kwargs: dict, span: Span):
+        """A method of a built-in value (``impl`` from ``builtins.METHODS``), its growth charged."""
+        try:
+            result = impl(self, recv, args, kwargs)
+            if result is None and type(recv) is list and attr in ("append", "insert"):
+                self.cells += 1
+            elif result is None and type(recv) is list and attr == "extend" and args \
+                    and hasattr(args[0], "__len__"):
+                self.cells += len(args[0])
+            return self.alloc(result)
+        except (_Raised, LimitExceeded):
+            raise
+        except _PY_ERRORS as exc:
+            raise _pyerr(exc, span) from None
 
     def _getattr(self, recv, attr: str, span: Span):
         if isinstance(recv, B.Facade):
@@ -534,14 +568,15 @@ class Interpreter:
         return self._getattr(self.eval(node.value), node.attr, node.span)
 
     def e_Subscript(self, node: ir.Subscript):
-        value = self.eval(node.value)
-        index = self.eval(node.index)
+        return self.subscript(self.eval(node.value), self.eval(node.index), node.span)
+
+    def subscript(self, value, index, span: Span):
         try:
             if isinstance(value, (Part, CoordFrame, B.Builtin, B.Facade, UserFunction)):
                 raise TypeError(f"'{type(value).__name__}' object is not subscriptable")
             result = value[index]
         except _PY_ERRORS as exc:
-            raise _pyerr(exc, node.span) from None
+            raise _pyerr(exc, span) from None
         if type(index) is slice and isinstance(result, (list, tuple, str)):
             self.charge(len(result))
             self.alloc(result)
@@ -646,22 +681,26 @@ class Interpreter:
             if type(part) is str:
                 out.append(part)
                 continue
-            value = B.plain(self.eval(part.value))
-            self.deep_check(value)
-            try:
-                if part.conversion == "r":
-                    value = repr(value)
-                elif part.conversion == "s":
-                    value = str(value)
-                elif part.conversion == "a":
-                    value = ascii(value)
-                _check_spec(part.spec, self.limits)
-                out.append(format(value, part.spec))
-            except LimitExceeded:
-                raise
-            except _PY_ERRORS as exc:
-                raise _pyerr(exc, part.span) from None
+            out.append(self.format_value(self.eval(part.value), part.conversion, part.spec, part.span))
         return self.alloc(check_size("".join(out), self.limits))
+
+    def format_value(self, value, conversion: str, spec: str, span: Span) -> str:
+        """One ``{value!conversion:spec}`` of an f-string."""
+        value = B.plain(value)
+        self.deep_check(value)
+        try:
+            if conversion == "r":
+                value = repr(value)
+            elif conversion == "s":
+                value = str(value)
+            elif conversion == "a":
+                value = ascii(value)
+            _check_spec(spec, self.limits)
+            return format(value, spec)
+        except LimitExceeded:
+            raise
+        except _PY_ERRORS as exc:
+            raise _pyerr(exc, span) from None
 
 
 def _check_spec(spec: str, limits: Limits) -> None:

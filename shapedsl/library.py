@@ -24,6 +24,7 @@ from shapedsl import ir, tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
+from shapedsl.compiled_rt import CompiledRuntime
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
@@ -134,6 +135,8 @@ def copy_out(value, where: str, depth: int = 0):
 
 
 def to_frame(cf) -> CoordFrame:
+    if type(cf) is CoordFrame and all(type(v) in _NUMBER and -_INF < v < _INF for v in cf.as_tuple()):
+        return cf                 # immutable: the caller's frame itself is safe to pass in
     if isinstance(cf, CoordFrame):
         vals = cf.as_tuple()
     elif isinstance(cf, (list, tuple)) and len(cf) == 6:
@@ -148,6 +151,24 @@ def to_frame(cf) -> CoordFrame:
     return CoordFrame(*vals)
 
 
+_INF = math.inf
+
+
+def _plain_part(p) -> bool:
+    """A Part whose sizes are finite and > 0, positions finite, name None or a str."""
+    if type(p) is not Part:
+        return False
+    w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
+    n = p.name
+    return (type(w) in _NUMBER and type(h) in _NUMBER and type(d) in _NUMBER and type(x) in _NUMBER
+            and type(y) in _NUMBER and type(z) in _NUMBER and 0 < w < _INF and 0 < h < _INF
+            and 0 < d < _INF and -_INF < x < _INF and -_INF < y < _INF and -_INF < z < _INF
+            and (n is None or type(n) is str))
+
+
+_NUMBER = (int, float)
+
+
 def validate_parts(result, where: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
     """A function's output must be a list of finite, positive-size parts."""
     if not isinstance(result, list):
@@ -155,6 +176,8 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     if len(result) > limits.parts:
         from shapedsl.diagnostics import ResourceLimitError
         raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
+    if all(_plain_part(p) for p in result):     # the common case, checked in one pass
+        return list(result)
     for i, p in enumerate(result):
         if not isinstance(p, Part):
             raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
@@ -281,6 +304,7 @@ class Library:
                     for n in names:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
+        self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
@@ -319,7 +343,7 @@ class Library:
 
     def _run(self, name: str, args, kwargs, seed, limits: Limits, trace: Optional[list]):
         fn = self.state.globals[name]
-        interp = Interpreter(limits, seed=seed)
+        interp = (CompiledRuntime if self.engine == "compiled" else Interpreter)(limits, seed=seed)
         interp.trace = trace
         saved = self._snapshot()
         try:
@@ -383,8 +407,15 @@ class Library:
         call_args = list(args)
         if cf is not None:
             call_args.insert(0, to_frame(cf))
-        result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
-        return validate_parts(result, f"{name}()", info.span, limits or self.limits)
+        limits = limits or self.limits
+        if name in self.python or limits.isolate:
+            result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
+        else:
+            result = self._run(name, call_args, kwargs, seed, limits, None)
+            if type(result) is list and len(result) <= limits.parts and all(_plain_part(p) for p in result):
+                return list(result)       # parts are immutable: nothing to copy, nothing else to check
+            result = copy_out(result, f"{name}()")
+        return validate_parts(result, f"{name}()", info.span, limits)
 
     def valid_options(self, name: str, **params) -> Optional[list[int]]:
         """Evaluate a function's documented Valid options for these parameter values."""

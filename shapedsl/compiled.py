@@ -1,0 +1,756 @@
+"""The compiled reference path: Python source generated from the checked IR, one function at a time.
+
+The tree-walking interpreter (``shapedsl.interp``) stays the specification; this module turns a
+top-level :class:`~shapedsl.interp.UserFunction` into a Python function that does exactly what
+the interpreter does, in the same order, at CPython speed:
+
+* every operation that can fail is its own statement inside ``try`` (free in CPython 3.11 until
+  something raises), and a failure becomes the interpreter's ``_Raised`` with the span of the
+  node the interpreter would name, via the interpreter's own ``_pyerr``;
+* the step budget, the statement span, call depth, allocation cells, the part count and the
+  int64 bound are charged and checked where the interpreter charges and checks them, so the
+  same limit fires at the same statement;
+* anything else calls the interpreter's own helpers (``apply``, ``call_method``, ``subscript``,
+  ``unpack``, ``format_value``, ``user_exception``, the built-ins' ``impl``) on the running
+  :class:`~shapedsl.compiled_rt.CompiledRuntime`, so each rule has one definition;
+* only numbers and arithmetic on ``int``/``float`` operands take inline fast paths, and those
+  compute what the general path computes.
+
+The generated source never contains user text: locals are ``_l<n>``, every constant, name and
+span lives in the function's namespace (``_k<n>``), and that namespace has empty
+``__builtins__``.  A node kind the generator does not know raises :class:`Unsupported`, and the
+function runs on the interpreter instead (``CompiledRuntime.fallbacks`` says why).
+"""
+from __future__ import annotations
+
+from contextlib import contextmanager
+
+from shapedsl import builtins as B
+from shapedsl import ir
+from shapedsl.interp import UserFunction, _Raised, bind_args
+from shapedsl.ir import Scope
+from shapedsl.limits import Limits
+from shapedsl.ops import Op
+from shapedsl.values import FIELDS, CoordFrame
+
+_ARITH = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*", Op.DIV: "/", Op.FLOORDIV: "//", Op.MOD: "%"}
+_CMP = {Op.EQ: "==", Op.NE: "!=", Op.LT: "<", Op.LE: "<=", Op.GT: ">", Op.GE: ">=", Op.IN: "in",
+        Op.NOT_IN: "not in", Op.IS: "is", Op.IS_NOT: "is not"}
+_FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
+_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+
+
+class Unsupported(Exception):
+    """The generator does not translate this construct; the function runs on the interpreter."""
+
+
+class _Arg:
+    """A placeholder for argument ``i`` while binding a call statically."""
+    __slots__ = ("i",)
+
+    def __init__(self, i: int):
+        self.i = i
+
+
+class FunctionCompiler:
+    """Generates the source of one top-level function; ``ns`` is its namespace."""
+
+    def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
+        self.fn, self.limits, self.ns, self.callee = fn, limits, ns, callee
+        self.globals = fn.module.globals
+        self.lines: list[str] = []
+        self.ind = 1
+        self.n_tmp = 0
+        self.consts: dict = {}
+        self.names: dict[str, str] = {}
+        self.bound: set[str] = set()
+        self.loops: list = []            # per enclosing loop: the flag a `break` sets, or None
+        self.assigned: set[str] = set()      # names the function being generated assigns
+        self.rets: list = []                 # (name, is_library) of the functions being generated
+        self.known: dict[str, object] = {}   # expression -> its value, for numeric constants
+        self.floats: set[str] = set()        # temporaries that can only hold a float
+        self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
+
+    # ------------------------------------------------------------ emission
+    def emit(self, text: str) -> None:
+        if self.ind > 90:
+            raise Unsupported("statements nested too deep for the generated code")
+        self.lines.append("    " * self.ind + text)
+
+    @contextmanager
+    def block(self):
+        self.ind += 1
+        mark = len(self.lines)
+        yield
+        if len(self.lines) == mark:
+            self.emit("pass")
+        self.ind -= 1
+
+    def tmp(self) -> str:
+        self.n_tmp += 1
+        return f"_t{self.n_tmp}"
+
+    def k(self, value) -> str:
+        """A namespace name holding ``value`` (constants, spans, helpers' arguments)."""
+        key = (type(value), repr(value)) if type(value) in (int, float, str, bool) else id(value)
+        name = self.consts.get(key)
+        if name is None:
+            name = f"_k{len(self.consts)}"
+            self.consts[key] = name
+            self.ns[name] = value
+        return name
+
+    def local(self, name: str) -> str:
+        py = self.names.get(name)
+        if py is None:
+            py = self.names[name] = f"_l{len(self.names)}"
+        return py
+
+    def raising(self, stmt: str, span) -> None:
+        """``stmt`` inside try: a Python error becomes the interpreter's _Raised at ``span``."""
+        self.emit("try:")
+        self.emit(f"    {stmt}")
+        self.emit("except _PYE as _e:")
+        self.emit(f"    raise _pyerr(_e, {self.k(span)}) from None")
+
+    def cells(self, n: int) -> None:
+        """What ``rt.alloc`` charges for a new list or tuple of n - 1 items."""
+        mc = self.limits.memory_cells
+        self.emit(f"rt.cells += {n}")
+        self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
+                  f"{self.k(f'more than {mc} cells allocated in one call')})")
+
+    def charge_step(self) -> None:
+        self.emit("_n = rt.steps + 1")
+        self.emit("rt.steps = _n")
+        self.emit("if _n >= rt.next_check: rt._check_budget()")
+
+    # ------------------------------------------------------------ the function
+    def compile(self) -> str:
+        self.ind = 0
+        self.function(self.fn.defn, "_entry", self.fn.is_library)
+        return "\n".join(self.lines) + "\n"
+
+    def function(self, d: ir.FunctionDef, pyname: str, lib: bool) -> None:
+        """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding."""
+        saved = (self.bound, self.loops, self.assigned)
+        params = [self.local(p.name) for p in d.params]
+        self.bound, self.loops, self.assigned = {p.name for p in d.params}, [], set()
+        self.emit(f"def {pyname}(rt{''.join(', ' + p for p in params)}):")
+        self.ind += 1
+        self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
+                  f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
+        self.emit("rt.depth += 1")
+        self.charge_step()
+        if lib:
+            self.emit("_o = rt.origin")
+            self.emit("_tr = None")
+            self.emit("if _o is None:")
+            self.emit(f"    rt.origin = {self.k(d.name)}")
+            self.emit("    _tr = rt.trace")
+            self.emit("    if _tr is not None: _ta = {" + ", ".join(
+                f"{self.k(p.name)}: {py}" for p, py in zip(d.params, params)) + "}")
+        mark = len(self.lines)
+        self.emit("try:")
+        self.ind += 1
+        self.rets.append((d.name, lib))
+        self.stmts(d.body)
+        self.ret("None")
+        self.rets.pop()
+        self.ind -= 1
+        self.emit("finally:")
+        self.emit("    rt.depth -= 1")
+        if lib:
+            self.emit("    rt.origin = _o")
+        # every name this function assigns starts unbound, so a read before it is caught
+        indent = "    " * self.ind
+        self.lines[mark:mark] = [f"{indent}{self.local(n)} = _U" for n in sorted(self.assigned - {p.name for p in d.params})]
+        self.ind -= 1
+        self.bound, self.loops, self.assigned = saved
+
+    def ret(self, value: str) -> None:
+        name, lib = self.rets[-1]
+        if lib:
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {value}))")
+        self.emit(f"return {value}")
+
+    # ------------------------------------------------------------ statements
+    def stmts(self, body) -> None:
+        for st in body:
+            self.charge_step()
+            self.emit(f"rt.span = {self.k(st.span)}")
+            handler = getattr(self, f"s_{type(st).__name__}", None)
+            if handler is None:
+                raise Unsupported(f"statement {type(st).__name__}")
+            handler(st)
+
+    def s_Assign(self, st):
+        v = self.ex(st.value)
+        for t in st.targets:
+            self.assign(t, v)
+
+    def s_AugAssign(self, st):
+        t = st.target
+        if type(t) is ir.Name:
+            cur = self.ex(t)
+            v = self.ex(st.value)
+            self.assign(t, self.binop(st.op, cur, v, st.span, inplace=True))
+        elif type(t) is ir.Subscript:
+            c, i = self.ex(t.value), self.ex(t.index)
+            cur = self.tmp()
+            self.raising(f"{cur} = {c}[{i}]", t.span)
+            v = self.ex(st.value)
+            r = self.binop(st.op, cur, v, st.span, inplace=True)
+            self.raising(f"{c}[{i}] = {r}", t.span)
+        else:
+            raise Unsupported("augmented assignment target")
+
+    def s_ExprStmt(self, st):
+        self.ex(st.value)
+
+    def s_If(self, st):
+        t = self.ex(st.test)
+        before = set(self.bound)
+        self.emit(f"if {t}:")
+        with self.block():
+            self.stmts(st.body)
+        after_body = self.bound
+        self.bound = set(before)
+        if st.orelse:
+            self.emit("else:")
+            with self.block():
+                self.stmts(st.orelse)
+        self.bound = after_body & self.bound
+
+    def s_For(self, st):
+        it = self.ex(st.iter)
+        before = set(self.bound)
+        item = self.tmp()
+        self.emit("try:")
+        with self.block():
+            self.emit(f"for {item} in {it}:")
+            self.loops.append(None)
+            with self.block():
+                self.charge_step()
+                self.assign(st.target, item)
+                self.stmts(st.body)
+            self.loops.pop()
+            self.bound = set(before)
+            if st.orelse:
+                self.emit("else:")
+                with self.block():
+                    self.stmts(st.orelse)
+        self.emit("except _PYE as _e:")
+        self.emit(f"    raise _pyerr(_e, {self.k(st.span)}) from None")
+        self.bound = before
+
+    def s_While(self, st):
+        before = set(self.bound)
+        flag = self.tmp() if st.orelse else None
+        if flag:
+            self.emit(f"{flag} = False")
+        self.emit("while True:")
+        self.loops.append(flag)
+        with self.block():
+            t = self.ex(st.test)
+            self.emit(f"if not {t}: break")
+            self.charge_step()
+            self.stmts(st.body)
+        self.loops.pop()
+        self.bound = set(before)
+        if flag:
+            self.emit(f"if not {flag}:")
+            with self.block():
+                self.stmts(st.orelse)
+        self.bound = before
+
+    def s_Break(self, st):
+        if self.loops and self.loops[-1]:
+            self.emit(f"{self.loops[-1]} = True")
+        self.emit("break")
+
+    def s_Continue(self, st):
+        self.emit("continue")
+
+    def s_FunctionDef(self, st):
+        """A nested def: its defaults now, then a UserFunction whose entry is a Python closure."""
+        defaults = [self.ex(p.default) for p in st.params if p.default is not None]
+        pyname = self.tmp()
+        self.function(st, pyname, UserFunction(st, None, None, ()).is_library)
+        self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
+        self.bound.add(st.name)
+        self.assigned.add(st.name)
+
+    def s_Pass(self, st):
+        self.emit("pass")
+
+    def s_Return(self, st):
+        self.ret(self.ex(st.value) if st.value is not None else "None")
+
+    def s_Assert(self, st):
+        t = self.ex(st.test)
+        self.emit(f"if not {t}:")
+        with self.block():
+            sp = self.k(st.span)
+            if st.msg is None:
+                self.emit(f"raise _Raised('AssertionError', '', {sp})")
+            else:
+                m = self.ex(st.msg)
+                self.emit(f"raise _Raised('AssertionError', rt._str({m}, {sp}), {sp})")
+
+    def s_Raise(self, st):
+        args = [self.ex(a) for a in st.args]
+        self.emit(f"raise rt.user_exception({self.k(st.exc_class)}, [{', '.join(args)}], {self.k(st.span)})")
+
+    # ------------------------------------------------------------ targets
+    def assign(self, t, v: str) -> None:
+        kind = type(t)
+        if kind is ir.Name:
+            if t.scope is not Scope.LOCAL:
+                raise Unsupported("assignment to a global")
+            self.emit(f"{self.local(t.id)} = {v}")
+            self.bound.add(t.id)
+            self.assigned.add(t.id)
+        elif kind is ir.TupleTarget:
+            n = len(t.elts)
+            items = self.tmp()
+            self.emit(f"if _type({v}) is _tuple and _len({v}) == {n}: {items} = {v}")
+            self.emit(f"else: {items} = rt.unpack({v}, {n}, {self.k(t.span)})")
+            for i, sub in enumerate(t.elts):
+                self.assign(sub, f"{items}[{i}]")
+        elif kind is ir.Subscript:
+            c, i = self.ex(t.value), self.ex(t.index)
+            self.emit(f"if _type({c}) is _list:")
+            with self.block():
+                self.raising(f"{c}[{i}] = {v}", t.span)
+            self.emit(f"else: rt.setitem({c}, {i}, {v}, {self.k(t.span)})")
+        else:
+            raise Unsupported(f"assignment target {kind.__name__}")
+
+    # ------------------------------------------------------------ expressions
+    def ex(self, node) -> str:
+        """Emit the statements computing ``node``; return a side-effect-free expression
+        (a local, a temporary or a namespace constant) holding its value."""
+        handler = getattr(self, f"e_{type(node).__name__}", None)
+        if handler is None:
+            raise Unsupported(f"expression {type(node).__name__}")
+        return handler(node)
+
+    def e_Const(self, node):
+        v = node.value
+        if v is None or v is True or v is False or (type(v) is int and 0 <= v < 1000):
+            name = repr(v)
+        else:
+            name = self.k(v)
+        if type(v) in (int, float):
+            self.known[name] = v
+        return name
+
+    def e_Name(self, node):
+        if node.scope is Scope.LOCAL:
+            py = self.local(node.id)
+            if node.depth == 0:
+                self.assigned.add(node.id)     # a local of this scope, even if never assigned
+            if node.depth > 0 or node.id not in self.bound:
+                self.emit(f"if {py} is _U: raise _unbound({self.k(node.id)}, {node.depth}, {self.k(node.span)})")
+            return py
+        if node.scope is Scope.BUILTIN:
+            return self.k(B.FUNCTIONS[node.id])
+        if node.id not in self.globals:
+            raise Unsupported(f"global '{node.id}' is not bound when the function is compiled")
+        value = self.globals[node.id]
+        if isinstance(value, _IMMUTABLE):
+            return self.k(value)
+        t = self.tmp()
+        self.emit(f"{t} = _G[{self.k(node.id)}]")    # lists and dicts are restored per call
+        return t
+
+    def static_global(self, node):
+        """The value a global name holds, when it can never change (functions, facades)."""
+        if type(node) is ir.Name and node.scope is Scope.GLOBAL and node.id in self.globals:
+            v = self.globals[node.id]
+            if isinstance(v, (UserFunction, B.Facade, B.Builtin)):
+                return v
+        return None
+
+    def binop(self, op: Op, a: str, b: str, span, inplace: bool = False) -> str:
+        """``a op b`` as ``apply`` computes it.  CPython's own operator is used directly where
+        ``apply`` could only add the int64 check: ``-``, ``/`` and ``//`` never touch sequences,
+        and ``+``, ``*``, ``%`` do not either once an operand is a float (or, for ``+``, a number)."""
+        t = self.tmp()
+        ka, kb = self.known.get(a), self.known.get(b)
+        # an operand known to be a float makes every arithmetic result a float (or an error)
+        floats = type(ka) is float or type(kb) is float or a in self.floats or b in self.floats
+        if inplace:                        # `lst += x` extends: only the left operand tells
+            floats = type(ka) is float or a in self.floats
+        numbers = ka is not None or kb is not None or floats
+        guard = None                       # None: no native path; "": native always
+        if floats and op in _ARITH:
+            guard = ""
+        elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
+            guard = ""
+        elif op is Op.ADD and numbers and not inplace:
+            guard = ""
+        elif op is Op.MUL and floats and not inplace:
+            guard = ""
+        elif op in _ARITH:
+            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else f"_type({a}) is _float"
+        sym = _ARITH.get(op)
+        if guard is not None:
+            if guard:
+                self.emit(f"if {guard}:")
+                self.ind += 1
+            self.emit("try:")
+            if inplace:
+                self.emit(f"    {t} = {a}")
+                self.emit(f"    {t} {sym}= {b}")
+            else:
+                self.emit(f"    {t} = {a} {sym} {b}")
+            self.emit("except _PYE as _e:")
+            self.emit(f"    raise _pyerr(_e, {self.k(span)}) from None")
+            if op is not Op.DIV and not floats and guard != f"_type({a}) is _float":
+                self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
+            if not guard:
+                if floats or op is Op.DIV:
+                    self.floats.add(t)
+                return t
+            self.ind -= 1
+            self.emit("else:")
+            self.ind += 1
+        if inplace:
+            self.emit(f"{t} = rt._inplace({self.k(op)}, {a}, {b}, {self.k(span)})")
+        else:
+            self.raising(f"{t} = _apply({self.k(op)}, ({a}, {b}), _L)", span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        if guard:
+            self.ind -= 1
+        return t
+
+    def e_BinOp(self, node):
+        spine = []
+        while type(node) is ir.BinOp:
+            spine.append(node)
+            node = node.left
+        acc = self.ex(node)
+        for n in reversed(spine):
+            acc = self.binop(n.op, acc, self.ex(n.right), n.span)
+        return acc
+
+    def e_UnaryOp(self, node):
+        v = self.ex(node.operand)
+        t = self.tmp()
+        if node.op is Op.NOT:
+            self.emit(f"{t} = not {v}")
+        elif node.op is Op.NEG:
+            self.emit(f"if _type({v}) is _float: {t} = -{v}")
+            self.emit("else:")
+            with self.block():
+                self.raising(f"{t} = _apply({self.k(node.op)}, ({v},), _L)", node.span)
+        else:
+            self.raising(f"{t} = _apply({self.k(node.op)}, ({v},), _L)", node.span)
+        return t
+
+    def e_Compare(self, node):
+        t = self.tmp()
+        left = self.ex(node.left)
+        left_const = type(node.left) is ir.Const
+        depth = 0
+        for i, (op, comp) in enumerate(zip(node.ops, node.comparators)):
+            right = self.ex(comp)
+            unknown = [x for x, c in ((left, left_const), (right, type(comp) is ir.Const)) if not c]
+            if unknown:
+                self.emit(f"if {' or '.join(f'_type({x}) in _CONT' for x in unknown)}: "
+                          f"rt.deep_check({left}); rt.deep_check({right})")
+            self.raising(f"{t} = {left} {_CMP[op]} {right}", node.span)
+            if i < len(node.ops) - 1:
+                self.emit(f"if {t}:")
+                self.ind += 1
+                depth += 1
+            left, left_const = right, type(comp) is ir.Const
+        self.ind -= depth
+        return t
+
+    def e_BoolOp(self, node):
+        t = self.tmp()
+        depth = 0
+        for i, v in enumerate(node.values):
+            self.emit(f"{t} = {self.ex(v)}")
+            if i < len(node.values) - 1:
+                self.emit(f"if {'' if node.is_and else 'not '}{t}:")
+                self.ind += 1
+                depth += 1
+        self.ind -= depth
+        return t
+
+    def e_IfExp(self, node):
+        t = self.tmp()
+        c = self.ex(node.test)
+        self.emit(f"if {c}:")
+        with self.block():
+            self.emit(f"{t} = {self.ex(node.body)}")
+        self.emit("else:")
+        with self.block():
+            self.emit(f"{t} = {self.ex(node.orelse)}")
+        return t
+
+    def e_Attribute(self, node):
+        fac = self.static_global(node.value)
+        if isinstance(fac, B.Facade):
+            return self.k(fac.attrs[node.attr])
+        r = self.ex(node.value)
+        t = self.tmp()
+        sp = self.k(node.span)
+        if node.attr in _FRAME_ATTRS:
+            # only Part and CoordFrame have these attributes among the language's values
+            self.emit(f"try: {t} = {r}.{node.attr}")
+            self.emit(f"except _AE: {t} = rt._getattr({r}, {self.k(node.attr)}, {sp})")
+        else:
+            self.emit(f"{t} = rt._getattr({r}, {self.k(node.attr)}, {sp})")
+        return t
+
+    def e_Subscript(self, node):
+        v, i = self.ex(node.value), self.ex(node.index)
+        t = self.tmp()
+        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice:")
+        with self.block():
+            self.raising(f"{t} = {v}[{i}]", node.span)
+        self.emit(f"else: {t} = rt.subscript({v}, {i}, {self.k(node.span)})")
+        return t
+
+    def e_Slice(self, node):
+        parts = [self.ex(x) if x is not None else "None" for x in (node.lower, node.upper, node.step)]
+        t = self.tmp()
+        self.emit(f"{t} = _slice({', '.join(parts)})")
+        return t
+
+    def e_ListExpr(self, node):
+        elts = [self.ex(e) for e in node.elts]
+        t = self.tmp()
+        self.emit(f"{t} = [{', '.join(elts)}]")
+        self.cells(len(elts) + 1)
+        return t
+
+    def e_TupleExpr(self, node):
+        elts = [self.ex(e) for e in node.elts]
+        t = self.tmp()
+        self.emit(f"{t} = ({''.join(e + ', ' for e in elts)})")
+        self.cells(len(elts) + 1)
+        return t
+
+    def e_DictExpr(self, node):
+        t = self.tmp()
+        self.emit(f"{t} = {{}}")
+        for kn, vn in zip(node.keys, node.values):
+            key, value = self.ex(kn), self.ex(vn)
+            if type(kn) is not ir.Const:
+                self.emit(f"if _type({key}) in _CONT: rt.deep_check({key})")
+            self.raising(f"{t}[{key}] = {value}", kn.span)
+        return t
+
+    def e_FString(self, node):
+        pieces = []
+        for part in node.parts:
+            if type(part) is str:
+                pieces.append(self.k(part))
+                continue
+            v = self.ex(part.value)
+            p = self.tmp()
+            slow = f"rt.format_value({v}, {self.k(part.conversion)}, {self.k(part.spec)}, {self.k(part.span)})"
+            if part.conversion == "" and part.spec == "":
+                self.emit(f"if _type({v}) is _str: {p} = {v}")
+                self.emit(f"elif _type({v}) in _NUM: {p} = _format({v})")
+                self.emit(f"else: {p} = {slow}")
+            else:
+                self.emit(f"{p} = {slow}")
+            pieces.append(p)
+        t = self.tmp()
+        self.emit(f"{t} = _sjoin(({''.join(p + ', ' for p in pieces)}))")
+        self.emit(f"if _len({t}) > {self.limits.string_length}: _check_size({t}, _L)")
+        mc = self.limits.memory_cells
+        self.emit(f"rt.cells += (_len({t}) >> 3) + 1")
+        self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
+                  f"{self.k(f'more than {mc} cells allocated in one call')})")
+        return t
+
+    # ------------------------------------------------------------ calls
+    def e_Call(self, node):
+        f = node.func
+        if type(f) is ir.Attribute:
+            fac = self.static_global(f.value)
+            if isinstance(fac, B.Facade):
+                return self.call_builtin(fac.attrs[f.attr], node)
+            return self.call_method(f, node)
+        target = None
+        if type(f) is ir.Name:
+            target = self.static_global(f) if f.scope is Scope.GLOBAL else (
+                B.FUNCTIONS[f.id] if f.scope is Scope.BUILTIN else None)
+        if isinstance(target, B.Builtin):
+            return self.call_builtin(target, node)
+        if isinstance(target, UserFunction) and target.env is None:
+            return self.call_user(target, node)
+        fv = self.ex(f)
+        args, kwargs = self.arguments(node)
+        t = self.tmp()
+        self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
+        return t
+
+    def arguments(self, node) -> tuple[str, str]:
+        args = [self.ex(a) for a in node.args]
+        kws = [(self.k(kw.name), self.ex(kw.value)) for kw in node.keywords]
+        return "[" + ", ".join(args) + "]", "{" + ", ".join(f"{k}: {v}" for k, v in kws) + "}"
+
+    def call_method(self, f, node):
+        recv = self.ex(f.value)
+        m, fv, attr = self.tmp(), self.tmp(), self.k(f.attr)
+        is_append = f.attr == "append" and len(node.args) == 1 and not node.keywords
+        list_impl = B.METHODS[list].get(f.attr)
+        if list_impl is not None:
+            self.emit(f"if _type({recv}) is _list: {m} = {self.k(list_impl)}")
+            self.emit(f"else: {m} = _method({recv}, {attr})")
+        else:
+            self.emit(f"{m} = _method({recv}, {attr})")
+        self.emit(f"if {m} is None: {fv} = rt._getattr({recv}, {attr}, {self.k(f.span)})")
+        t = self.tmp()
+        sp = self.k(node.span)
+        if is_append:
+            a = self.ex(node.args[0])
+            self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
+            self.emit(f"    {recv}.append({a})")
+            self.emit("    rt.cells += 1")
+            self.emit(f"    {t} = None")
+            self.emit(f"elif {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, [{a}], {{}}, {sp})")
+            self.emit(f"else: {t} = rt.call_value({fv}, [{a}], {{}}, {sp})")
+            return t
+        args, kwargs = self.arguments(node)
+        self.emit(f"if {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, {args}, {kwargs}, {sp})")
+        self.emit(f"else: {t} = rt.call_value({fv}, {args}, {kwargs}, {sp})")
+        return t
+
+    def call_builtin(self, fn: B.Builtin, node):
+        t = self.tmp()
+        if fn.name in ("Part", "CoordFrame"):
+            return self.call_box(fn, node)
+        if fn.name == "len" and len(node.args) == 1 and not node.keywords:
+            a = self.ex(node.args[0])
+            self.raising(f"{t} = _len({a})", node.span)
+            return t
+        args, kwargs = self.arguments(node)
+        self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
+        self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def call_box(self, fn: B.Builtin, node):
+        """Part(...) and CoordFrame(...): the binding is known from the call's shape, so it is
+        done once here with the built-in's own ``_bind_box``."""
+        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
+        t = self.tmp()
+        extra = ("name",) if fn.name == "Part" else ()
+        try:
+            bound = B._bind_box(fn.name, list(range(len(node.args))),
+                                {kw.name: len(node.args) + j for j, kw in enumerate(node.keywords)}, extra)
+        except TypeError as exc:
+            self.emit(f"raise _Raised('TypeError', {self.k(str(exc))}, {self.k(node.span)})")
+            return "None"
+        fields = ", ".join(vals[bound[k]] for k in FIELDS)
+        if fn.name == "Part":
+            name = vals[bound["name"]] if "name" in bound else "None"
+            self.emit("_n = rt.parts + 1")
+            self.emit("rt.parts = _n")
+            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
+            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin)")
+        else:
+            self.emit(f"{t} = _new_frame({fields})")
+        return t
+
+    def call_user(self, target: UserFunction, node):
+        """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
+        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
+        n = len(node.args)
+        try:
+            bound = bind_args(target, [_Arg(i) for i in range(n)],
+                              {kw.name: _Arg(n + j) for j, kw in enumerate(node.keywords)}, node.span)
+        except _Raised as exc:
+            self.emit(f"raise _Raised('TypeError', {self.k(exc.message)}, {self.k(node.span)})")
+            return "None"
+        params = target.defn.params
+        n_required = len(params) - len(target.defaults)
+        args = []
+        for i, p in enumerate(params):
+            v = bound[p.name]
+            if isinstance(v, _Arg):
+                args.append(vals[v.i])
+            elif isinstance(v, _IMMUTABLE):
+                args.append(self.k(v))
+            else:                                  # a list or dict default: restored per call
+                args.append(f"{self.k(target)}.defaults[{i - n_required}]")
+        t = self.tmp()
+        self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
+        return t
+
+    # ------------------------------------------------------------ comprehensions
+    def e_Comprehension(self, node):
+        gens = node.generators
+        first = self.ex(gens[0].iter)
+        it = self.tmp()
+        self.raising(f"{it} = _iter({first})", gens[0].span)
+        fname = self.tmp()
+        saved_bound, saved_loops = set(self.bound), self.loops
+        self.loops = []
+        self.emit(f"def {fname}({it}):")
+        with self.block():
+            out = None
+            if node.kind is not ir.CompKind.GEN:
+                out = self.tmp()
+                self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
+            saved_assigned = self.assigned
+            self.assigned = set()
+            for g in gens:
+                for name in _target_names(g.target):
+                    self.bound.discard(name)
+                    self.emit(f"{self.local(name)} = _U")
+            self.comp_level(node, 0, it, out)
+            self.assigned = saved_assigned
+            if out:
+                self.emit(f"return {out}")
+        self.bound, self.loops = saved_bound, saved_loops
+        t = self.tmp()
+        self.emit(f"{t} = {fname}({it})")
+        if node.kind is not ir.CompKind.GEN:
+            self.emit(f"rt.alloc(_check_size({t}, _L))")
+        return t
+
+    def comp_level(self, node, level: int, it: str, out) -> None:
+        gen = node.generators[level]
+        if level > 0:
+            src = self.ex(gen.iter)
+            it = self.tmp()
+            self.raising(f"{it} = _iter({src})", gen.span)
+        item = self.tmp()
+        self.emit("try:")
+        with self.block():
+            self.emit(f"for {item} in {it}:")
+            with self.block():
+                self.charge_step()
+                self.assign(gen.target, item)
+                for c in gen.ifs:
+                    self.emit(f"if not {self.ex(c)}: continue")
+                if level < len(node.generators) - 1:
+                    self.comp_level(node, level + 1, None, out)
+                elif node.kind is ir.CompKind.DICT:
+                    key = self.ex(node.elt)
+                    value = self.ex(node.value)
+                    self.raising(f"{out}[{key}] = {value}", node.span)
+                elif node.kind is ir.CompKind.LIST:
+                    self.emit(f"{out}.append({self.ex(node.elt)})")
+                else:
+                    self.emit(f"yield {self.ex(node.elt)}")
+        self.emit("except _PYE as _e:")
+        self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
+
+
+def _target_names(t):
+    if type(t) is ir.Name:
+        return [t.id]
+    if type(t) is ir.TupleTarget:
+        return [n for e in t.elts for n in _target_names(e)]
+    return []
