@@ -17,6 +17,7 @@ from typing import Any, Optional
 from shapedsl import builtins as B
 from shapedsl import ir
 from shapedsl.diagnostics import ResourceLimitError, Span, UserCodeError
+from shapedsl import steps as STEPS
 from shapedsl.ir import Scope
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.ops import LimitExceeded, Op, apply, check_size
@@ -82,7 +83,7 @@ class Interpreter:
         self.rng = random.Random(seed) if seed is not None else None
         self.steps = 0
         self.cells = 0
-        self.next_check = 1024
+        self.next_check = min(STEPS.FIRST_CHECK, limits.steps + 1)   # Limits(steps=N) binds for small N
         self.parts = 0
         self.depth = 0
         self.deadline = time.monotonic() + limits.timeout_s
@@ -104,7 +105,7 @@ class Interpreter:
             raise LimitExceeded("steps", f"more than {self.limits.steps} interpreter steps")
         if time.monotonic() > self.deadline:
             raise LimitExceeded("timeout_s", f"call took longer than {self.limits.timeout_s} s")
-        self.next_check = min(self.steps + 1024, self.limits.steps + 1)
+        self.next_check = min(self.steps + STEPS.FIRST_CHECK, self.limits.steps + 1)
 
     def alloc(self, value):
         """Charge a new list, tuple, dict or string to the call's allocation budget, so that
@@ -210,7 +211,7 @@ class Interpreter:
         if self.depth > self.limits.call_depth:
             self.depth -= 1
             raise LimitExceeded("call_depth", f"more than {self.limits.call_depth} nested calls")
-        self.charge()
+        self.charge(STEPS.CALL)
         saved = (self.env, self.globals, self.origin)
         traced = self.trace is not None and self.origin is None and fn.is_library
         if traced:
@@ -232,7 +233,7 @@ class Interpreter:
     # ------------------------------------------------------------ statements
     def exec_block(self, stmts: tuple):
         for st in stmts:
-            self.steps += 1
+            self.steps += STEPS.STATEMENT
             if self.steps >= self.next_check:
                 self._check_budget()
             self.span = st.span
@@ -286,7 +287,7 @@ class Interpreter:
         iterable = self.eval(st.iter)
         try:
             for item in iterable:
-                self.charge()
+                self.charge(STEPS.LOOP_TURN)
                 self.assign(st.target, item)
                 signal = self.exec_block(st.body)
                 if signal is not None:
@@ -300,7 +301,7 @@ class Interpreter:
 
     def s_While(self, st: ir.While):
         while self.truth(self.eval(st.test), st.span):
-            self.charge()
+            self.charge(STEPS.LOOP_TURN)
             signal = self.exec_block(st.body)
             if signal is not None:
                 if signal is _BREAK:
@@ -621,7 +622,7 @@ class Interpreter:
                 return
             except _PY_ERRORS as exc:
                 raise _pyerr(exc, gen.span) from None
-            self.charge()
+            self.charge(STEPS.LOOP_TURN)
             saved = self.env
             self.env = scope
             try:

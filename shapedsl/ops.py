@@ -1,9 +1,9 @@
 """The one table of operator semantics.
 
-Every backend reads :data:`OPS`: the reference interpreter calls :func:`apply` (CPython's own
-operator plus shapedsl's limits), constant folding in the lowering calls the same :func:`apply`,
-and the numba generator emits ``OpSpec.nb_int`` / ``OpSpec.nb_float`` (templates over the
-CPython-exact helpers of ``shapedsl.backends.nbrt``).  An operator's meaning lives in one row.
+The reference interpreter calls :func:`apply` (CPython's own operator plus shapedsl's limits)
+and constant folding in the lowering calls the same :func:`apply`.  An operator's meaning lives
+in one row here; each backend owns how it emits the operator (``shapedsl.backends.numba_ops``
+for the numba generator), and its differential tests hold it to this table.
 """
 from __future__ import annotations
 
@@ -44,8 +44,6 @@ class OpSpec:
     op: Op
     arity: int
     py: Callable[..., Any]          # CPython's semantics
-    nb_int: str                     # numba source on int operands: {0}, {1} are the operands
-    nb_float: str                   # numba source when an operand is a float
     inplace: Callable[..., Any] | None = None   # `a op= b` (lists extend in place, as in CPython)
 
 
@@ -58,29 +56,27 @@ def _in(a, b):
 
 
 OPS: dict[Op, OpSpec] = {spec.op: spec for spec in (
-    # op, arity, CPython's semantics, numba on ints (checked int64), numba on floats
-    OpSpec(Op.ADD, 2, operator.add, "iadd({0}, {1})", "({0} + {1})", operator.iadd),
-    OpSpec(Op.SUB, 2, operator.sub, "isub({0}, {1})", "({0} - {1})", operator.isub),
-    OpSpec(Op.MUL, 2, operator.mul, "imul({0}, {1})", "({0} * {1})", operator.imul),
-    OpSpec(Op.DIV, 2, operator.truediv, "truediv({0}, {1})", "truediv({0}, {1})", operator.itruediv),
-    OpSpec(Op.FLOORDIV, 2, operator.floordiv, "ifloordiv({0}, {1})", "ffloordiv({0}, {1})",
-           operator.ifloordiv),
-    OpSpec(Op.MOD, 2, operator.mod, "imod({0}, {1})", "fmod_py({0}, {1})", operator.imod),
-    # int ** int is an int for a non-negative exponent and a float otherwise: numba gets 'n'
-    OpSpec(Op.POW, 2, operator.pow, "pow_int({0}, {1})", "py_fpow({0}, {1})", operator.ipow),
-    OpSpec(Op.NEG, 1, operator.neg, "ineg({0})", "(-{0})"),
-    OpSpec(Op.POS, 1, operator.pos, "{0}", "{0}"),
-    OpSpec(Op.NOT, 1, operator.not_, "(not {0})", "(not {0})"),
-    OpSpec(Op.EQ, 2, operator.eq, "({0} == {1})", "({0} == {1})"),
-    OpSpec(Op.NE, 2, operator.ne, "({0} != {1})", "({0} != {1})"),
-    OpSpec(Op.LT, 2, operator.lt, "({0} < {1})", "({0} < {1})"),
-    OpSpec(Op.LE, 2, operator.le, "({0} <= {1})", "({0} <= {1})"),
-    OpSpec(Op.GT, 2, operator.gt, "({0} > {1})", "({0} > {1})"),
-    OpSpec(Op.GE, 2, operator.ge, "({0} >= {1})", "({0} >= {1})"),
-    OpSpec(Op.IN, 2, _in, "", ""),
-    OpSpec(Op.NOT_IN, 2, _not_in, "", ""),
-    OpSpec(Op.IS, 2, operator.is_, "", ""),
-    OpSpec(Op.IS_NOT, 2, operator.is_not, "", ""),
+    # op, arity, CPython's semantics, in-place form
+    OpSpec(Op.ADD, 2, operator.add, operator.iadd),
+    OpSpec(Op.SUB, 2, operator.sub, operator.isub),
+    OpSpec(Op.MUL, 2, operator.mul, operator.imul),
+    OpSpec(Op.DIV, 2, operator.truediv, operator.itruediv),
+    OpSpec(Op.FLOORDIV, 2, operator.floordiv, operator.ifloordiv),
+    OpSpec(Op.MOD, 2, operator.mod, operator.imod),
+    OpSpec(Op.POW, 2, operator.pow, operator.ipow),
+    OpSpec(Op.NEG, 1, operator.neg),
+    OpSpec(Op.POS, 1, operator.pos),
+    OpSpec(Op.NOT, 1, operator.not_),
+    OpSpec(Op.EQ, 2, operator.eq),
+    OpSpec(Op.NE, 2, operator.ne),
+    OpSpec(Op.LT, 2, operator.lt),
+    OpSpec(Op.LE, 2, operator.le),
+    OpSpec(Op.GT, 2, operator.gt),
+    OpSpec(Op.GE, 2, operator.ge),
+    OpSpec(Op.IN, 2, _in),
+    OpSpec(Op.NOT_IN, 2, _not_in),
+    OpSpec(Op.IS, 2, operator.is_),
+    OpSpec(Op.IS_NOT, 2, operator.is_not),
 )}
 
 BINARY_SYMBOLS = {"+": Op.ADD, "-": Op.SUB, "*": Op.MUL, "/": Op.DIV, "//": Op.FLOORDIV,

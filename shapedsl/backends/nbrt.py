@@ -234,7 +234,13 @@ def check_range_step(step):
 
 
 # ----------------------------------------------------------------- budget and parts
-# st = [steps, parts, step_limit, part_limit]: the interpreter's accounting, kept exactly.
+# st = [steps, parts, step_limit, part_limit, redo]: the interpreter's accounting, kept exactly;
+# redo != 0 marks an execution whose outcome only the reference interpreter can decide.
+@njit(cache=True)
+def redo(st):
+    st[4] = 1
+    raise RuntimeError("undecided: rerun on the reference interpreter")
+
 @njit(cache=True)
 def check_steps(st):
     if st[0] > st[2]:
@@ -257,7 +263,7 @@ def mkpart(w, h, d, x, y, z, st):
 
 
 @njit(cache=True)
-def pow_int(a, b):
+def pow_int(a, b, st):
     """int ** int: an int for b >= 0, a float for b < 0 (both as float64: type 'n')."""
     if b >= 0:
         return float(ipow(a, b))
@@ -388,18 +394,23 @@ def seq_reversed(lst):
 @njit(cache=True)
 def batch_buffers(e, step_limit, part_limit):
     offsets = np.zeros(e + 1, dtype=np.int64)
-    ok = np.zeros(e, dtype=np.bool_)
+    status = np.zeros(e, dtype=np.int8)
     buf = np.empty((max(16, e * 8), 6))
     out = np.empty((part_limit, 6))
-    st = np.zeros(4, dtype=np.int64)
+    st = np.zeros(5, dtype=np.int64)
     st[2] = step_limit
     st[3] = part_limit
-    return offsets, ok, buf, out, st
+    return offsets, status, buf, out, st
 
 
 @njit(cache=True)
-def batch_store(idx, m, out, buf, pos, offsets, ok):
-    """Validate execution idx's m parts (m < 0: it failed) and append them to buf."""
+def batch_store(idx, m, out, buf, pos, offsets, status):
+    """Validate execution idx's m parts (m = -1: it failed; -2: only the reference interpreter
+    can decide it) and append them to buf; status 1 ok, 0 failed, 2 redo."""
+    if m == -2:
+        status[idx] = 2
+        offsets[idx + 1] = pos
+        return buf, pos
     good = m >= 0
     if good:
         for j in range(m):
@@ -418,6 +429,6 @@ def batch_store(idx, m, out, buf, pos, offsets, ok):
             buf = nb
         buf[pos:pos + m] = out[:m]
         pos += m
-    ok[idx] = good
+    status[idx] = 1 if good else 0
     offsets[idx + 1] = pos
     return buf, pos

@@ -7,7 +7,8 @@ import sys
 
 from shapedsl import ir
 from shapedsl.ir import Scope
-from shapedsl.ops import OPS, Op
+from shapedsl.ops import Op
+from shapedsl.backends.numba_ops import INT_RESULT, NB_OPS
 from shapedsl.backends.numba_types import (EMPTY, NUM, Unsupported, _lit, _num_type, _Scope, conv, convert,
                                           elem_of, join, join_elem)
 
@@ -103,14 +104,14 @@ class ExprGen:
     def binop(self, op: Op, a, at, b, bt, span) -> tuple[str, str]:
         if at not in NUM or bt not in NUM:
             raise Unsupported(f"operator {op.value} on {at} and {bt}", span)
-        spec = OPS[op]
+        nb_int, nb_float = NB_OPS[op]
         if at in ("i", "b") and bt in ("i", "b"):
-            code = spec.nb_int.format(conv(a, at, "i"), conv(b, bt, "i"))
-            return code, {Op.DIV: "f", Op.POW: "n"}.get(op, "i")
+            code = nb_int.format(conv(a, at, "i"), conv(b, bt, "i"))
+            return code, INT_RESULT.get(op, "i")
         rt = "f" if "f" in (at, bt) else "n"
         a = conv(a, at, "f") if at in ("i", "b") else a
         b = conv(b, bt, "f") if bt in ("i", "b") else b
-        return spec.nb_float.format(a, b), ("f" if op is Op.DIV else rt)
+        return nb_float.format(a, b), ("f" if op is Op.DIV else rt)
 
     def e_UnaryOp(self, node):
         if node.op is Op.NOT:
@@ -118,10 +119,10 @@ class ExprGen:
         code, t = self.expr(node.operand)
         if t not in NUM:
             raise Unsupported("unary operator on a non-number", node.span)
-        spec = OPS[node.op]
+        nb_int, nb_float = NB_OPS[node.op]
         if t in ("i", "b"):
-            return spec.nb_int.format(conv(code, t, "i")), "i"
-        return spec.nb_float.format(code), t
+            return nb_int.format(conv(code, t, "i")), "i"
+        return nb_float.format(code), t
 
     def e_Compare(self, node):
         parts = []
