@@ -25,6 +25,8 @@ from shapedsl.evaluate.systems import BASELINES
               help="Stop sampling a shape after this many programs (with --time-budget, whichever comes first).")
 @click.option("--baseline", "baselines", multiple=True, type=click.Choice(BASELINES),
               help="Also score a baseline on the same shapes (repeatable).")
+@click.option("--keep-seed-groups", is_flag=True,
+              help="Leave out only the seed shapes themselves, not the other members of their PartNet groups.")
 @click.option("--seed", default=0, show_default=True, type=int, help="Seed of the sampling.")
 @click.option("--points", "n_points", default=None, type=click.IntRange(100, 1_000_000),
               help="Surface points per shape for F-score and Chamfer [default: 10,000].")
@@ -33,8 +35,8 @@ from shapedsl.evaluate.systems import BASELINES
 @click.option("--out", "out", required=True, type=click.Path(file_okay=False), help="Output directory.")
 @click.option("--restart", is_flag=True, help="Discard the results already in --out and start over.")
 @click.option("--quiet", is_flag=True, help="No progress lines.")
-def eval_command(library_dir, model, shapes, category, limit, time_budget, max_samples, baselines, seed, n_points,
-                 sheet_rows, out, restart, quiet):
+def eval_command(library_dir, model, shapes, category, limit, time_budget, max_samples, baselines,
+                 keep_seed_groups, seed, n_points, sheet_rows, out, restart, quiet):
     """Score a library and its recognition network on held-out shapes (the paper's Tables 1 and 3).
 
     LIBRARY_DIR is a seed directory (validated first, into OUT/validate/) or the output of
@@ -46,7 +48,7 @@ def eval_command(library_dir, model, shapes, category, limit, time_budget, max_s
     from shapedsl.evaluate.run import EvalConfig, run_eval
     cfg = EvalConfig(library_dir=library_dir, shapes=shapes, out=out, model=model, category=category, limit=limit,
                      time_budget=time_budget, max_samples=max_samples, baselines=tuple(baselines), seed=seed,
-                     n_points=n_points, sheet_rows=sheet_rows, restart=restart)
+                     exclude_groups=not keep_seed_groups, n_points=n_points, sheet_rows=sheet_rows, restart=restart)
     say = None if quiet else (lambda s: click.echo(s, err=True))
     try:
         run = run_eval(cfg, progress=say)

@@ -67,11 +67,12 @@ def read_source(source: str | Path, category: Optional[str] = None) -> list[Held
     return [_held_out(s) for s in shapes]
 
 
-def exclude_seeds(shapes: Iterable[HeldOut], seeds: Sequence[Shape]) -> tuple[list[HeldOut], int]:
-    """Drop every shape that is a seed shape (same id) or shares a PartNet group with one.
-    Returns the kept shapes and how many were dropped."""
+def exclude_seeds(shapes: Iterable[HeldOut], seeds: Sequence[Shape], by_group: bool = True
+                  ) -> tuple[list[HeldOut], int]:
+    """Drop every shape that is a seed shape (same id) or, with ``by_group``, shares a PartNet
+    group with one.  Returns the kept shapes and how many were dropped."""
     ids = {s.id for s in seeds}
-    groups = set().union(*(groups_of(s) for s in seeds)) if seeds else set()
+    groups = set().union(*(groups_of(s) for s in seeds)) if seeds and by_group else set()
     kept, dropped = [], 0
     for s in shapes:
         if s.id in ids or (s.groups & groups):

@@ -133,8 +133,8 @@ class Votes:
 @dataclass(frozen=True)
 class Semantic:
     precision: Optional[float]     # None when no predicted part carries a label
-    recall: float
-    f1: float
+    recall: Optional[float]        # None (and F1 None) when the target carries no labels
+    f1: Optional[float]
     correct: int
     labelled: int                  # predicted parts with a voted label
     targets: int                   # ground-truth parts
@@ -144,7 +144,10 @@ def semantic(pred: Sequence[Part], target: Sequence[Part], votes: Votes,
              threshold: float = MATCH_THRESHOLD) -> Semantic:
     """Precision = correct / predicted parts with a voted label; recall = correct / target
     parts; a predicted part is correct when it is matched to a target part whose label equals
-    its vote.  Fractions in [0, 1]; F1 is 0 when precision is undefined or both are 0."""
+    its vote.  Fractions in [0, 1]; F1 is 0 when precision is undefined or both are 0.  A target
+    without labels (PartNet's unlabelled records) has no semantic scores (all None)."""
+    if all(t.name is None for t in target):          # unlabelled data: nothing to score
+        return Semantic(None, None, None, 0, 0, 0)
     labels = [votes.label(p) for p in pred]
     correct = sum(1 for i, j in match_parts(pred, target, threshold)
                   if labels[i] is not None and labels[i] == target[j].name)

@@ -95,6 +95,7 @@ def build_report(run: "EvalRun") -> dict:
         if cfg.model else None,
         "shapes_source": cfg.shapes, "category": cfg.category or run.library.category,
         "shapes": len(run.shapes), "excluded_seed_shapes": run.excluded, "limit": cfg.limit,
+        "excluded_by": "id and PartNet group" if cfg.exclude_groups else "id",
         "categories": systems.get("shapedsl", {}),
         "baselines": {name: {"categories": systems[name]} for name in run.systems if name != "shapedsl"},
         "paper": PAPER,
@@ -127,7 +128,7 @@ def markdown(report: dict) -> str:
     lines = ["# shapedsl eval", "",
              f"Library `{report['library']}` ({len(report['validated_functions'])} validated functions); "
              f"{report['shapes']} held-out shapes from `{report['shapes_source']}` "
-             f"({report['excluded_seed_shapes']} seed shapes or group members left out). "
+             f"({report['excluded_seed_shapes']} left out as seed shapes, by {report['excluded_by']}). "
              "Means over shapes with 95% bootstrap intervals; P/R/F1, F-score and IoU in percent; "
              "Chamfer in unit-bounding-box units. Definitions: docs/evaluation.md.", "",
              "## Table 1 layout", "",

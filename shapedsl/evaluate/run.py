@@ -41,6 +41,7 @@ class EvalConfig:
     max_samples: Optional[int] = None
     baselines: tuple[str, ...] = ()
     seed: int = 0
+    exclude_groups: bool = True          # leave out the seed shapes' PartNet group members too
     n_points: Optional[int] = None       # surface points per shape (None: geometry's EVAL_POINTS)
     sheet_rows: int = 4                  # worst and best shapes per metric on each contact sheet
     restart: bool = False
@@ -78,6 +79,7 @@ def fingerprint(cfg: EvalConfig, lib: LibraryDir) -> dict:
         "shapes": str(src.resolve()), "shapes_size": src.stat().st_size if src.is_file() else None,
         "category": cfg.category, "limit": cfg.limit, "time_budget": cfg.time_budget,
         "max_samples": cfg.max_samples, "seed": cfg.seed, "n_points": cfg.n_points,
+        "exclude_groups": cfg.exclude_groups,
     }
 
 
@@ -139,8 +141,8 @@ def _fmt_s(s: float) -> str:
 
 
 # ----------------------------------------------------------------- the driver
-def prepare(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None) -> EvalRun:
-    """Check the inputs, load the library and the shapes, and choose the systems."""
+def check_config(cfg: EvalConfig) -> None:
+    """The checks that need no file read beyond existence."""
     unknown = [b for b in cfg.baselines if b not in BASELINES]
     if unknown:
         raise EvalInputError(f"unknown baseline {unknown[0]!r} (known: {', '.join(BASELINES)})")
@@ -155,13 +157,20 @@ def prepare(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None) -
     out = Path(cfg.out)
     if out.exists() and not out.is_dir():
         raise EvalInputError(f"{out}: exists and is not a directory")
+
+
+def prepare(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None) -> EvalRun:
+    """Check the inputs, load the library and the shapes, and choose the systems."""
+    check_config(cfg)
+    out = Path(cfg.out)
     lib = load_library_dir(cfg.library_dir, out / "validate", progress=progress is not None)
     category = cfg.category or lib.category
     shapes = read_source(cfg.shapes, category)
-    shapes, excluded = exclude_seeds(shapes, lib.seed_shapes)
+    shapes, excluded = exclude_seeds(shapes, lib.seed_shapes, cfg.exclude_groups)
     if not shapes:
         raise EvalInputError(f"{cfg.shapes}: no {category} shapes left once the {len(lib.seed_shapes)} "
-                             f"seed shapes of {cfg.library_dir} (and their PartNet groups) are excluded")
+                             f"seed shapes of {cfg.library_dir}" + (" and their PartNet groups" if cfg.exclude_groups
+                                                                     else "") + " are excluded")
     if cfg.limit is not None:
         shapes = shapes[:cfg.limit]
     return EvalRun(cfg, lib, shapes, excluded, system_names(cfg.model is not None, cfg.baselines))
@@ -174,7 +183,15 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
     :class:`~shapedsl.evaluate.systems.ModelSystem`."""
     start = time.perf_counter()
     say = progress or (lambda s: None)
+    check_config(cfg)
+    model = None
+    if cfg.model is not None:      # loaded first: a model that does not load fails before validation runs
+        model = model_factory(cfg) if model_factory else ModelSystem(cfg.model, cfg.time_budget, cfg.max_samples,
+                                                                      cfg.seed)
     run = prepare(cfg, progress)
+    if model is not None:
+        run.model_info = {"path": cfg.model, "modality": getattr(model, "modality", None),
+                          "library_dir": getattr(model, "library_dir", None)}
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     fp = fingerprint(cfg, run.library)
@@ -196,13 +213,6 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
     todo = [(name, s) for s in run.shapes for name in run.systems if (name, s.id) not in done]
     if done:
         say(f"resuming: {len(done)} results already in {prog_file}, {len(todo)} to go")
-    model = None
-    if "shapedsl" in run.systems and any(n == "shapedsl" for n, _ in todo):
-        model = model_factory(cfg) if model_factory else ModelSystem(cfg.model, cfg.time_budget, cfg.max_samples,
-                                                                      cfg.seed)
-        run.model_info = {"modality": getattr(model, "modality", None), "path": cfg.model}
-    elif cfg.model is not None:
-        run.model_info = {"path": cfg.model}
     t0 = time.perf_counter()
     for k, (name, shape) in enumerate(todo, 1):
         t = time.perf_counter()
@@ -218,6 +228,8 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
         except Exception as exc:   # a shape the system cannot handle is a scored failure, not the end of the run
             msg = exc.render() if isinstance(exc, ShapeDSLError) else f"{type(exc).__name__}: {exc}"
             row.update(FAILED)
+            if all(p.name is None for p in shape.parts):
+                row.update(recall=None, f1=None)
             row.update(pred_parts=[], error=msg.splitlines()[0][:500] if msg else type(exc).__name__)
         row["seconds"] = round(time.perf_counter() - t, 3)
         append_progress(prog_file, row)

@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
+from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.evaluate.data import EvalInputError, HeldOut
 from shapedsl.evaluate.metrics import MAKE_PART
 from shapedsl.values import Part
@@ -58,7 +59,10 @@ class ModelSystem:
             raise EvalInputError(f"--model needs the recognition networks (shapedsl.trainer.infer: {exc}); "
                                  "install them with: pip install 'shapedsl[trainer]'") from None
         self.path = path
-        self.recognizer = load_model(str(path))
+        try:
+            self.recognizer = load_model(str(path))
+        except ShapeDSLError as exc:       # not a checkpoint, or its library is not there
+            raise EvalInputError(f"{path}: cannot load the model: {exc}") from None
         self.time_budget = time_budget
         self.max_samples = max_samples
         self.seed = seed

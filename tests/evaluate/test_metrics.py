@@ -88,6 +88,10 @@ def test_semantic_of_all_make_part_has_no_precision_and_zero_recall():
     pred = [P(*p.as_tuple(), name=p.name, origin=None) for p in SEED]
     s = semantic(pred, SEED, votes)
     assert s.precision is None and s.recall == 0.0 and s.f1 == 0.0 and s.labelled == 0
+    # an unlabelled target has no semantic scores at all
+    blank = [P(*p.as_tuple()) for p in SEED]
+    u = semantic(program_for(SEED), blank, votes)
+    assert (u.precision, u.recall, u.f1) == (None, None, None)
 
 
 def test_reconstruction_identity_moved_part_and_scale_invariance():
