@@ -222,7 +222,8 @@ class Interpreter:
             signal = self.exec_block(d.body)
             result = self.retval if signal is _RETURN else None
             if traced:     # a sampler's call of a library function: what a program is made of
-                self.trace.append((d.name, args_in, result))
+                # a shallow copy: the caller may extend the returned list in place (parts += ...)
+                self.trace.append((d.name, args_in, list(result) if isinstance(result, list) else result))
             return result
         finally:
             self.depth -= 1

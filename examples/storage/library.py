@@ -1,5 +1,6 @@
 """Reference storage library (shapedsl example): one correct implementation of every interface function."""
 from typing import List
+import random
 
 
 def box_frame(CF: CoordFrame, panel_thickness: float = 0.05, top_style: str = "inset",
@@ -214,4 +215,59 @@ def plinth(CF: CoordFrame, panels: str = "front_back", thickness: float = 0.05,
         parts.append(make_part("base_front", inner_w, CF.height, tz, CF.x_pos, CF.y_pos, z))
     if panels in ("back", "front_back"):
         parts.append(make_part("base_back", inner_w, CF.height, tz, CF.x_pos, CF.y_pos, CF.z_pos - CF.depth / 2 + tz / 2))
+    return parts
+
+
+def sample_shape(G_CF: CoordFrame) -> List[Part]:
+    """Samples a random storage piece filling G_CF: an optional plinth under a carcass (a closed
+    box or an open bookcase), and on the front doors, a drawer bank, both one above the other,
+    or nothing, sometimes behind a face frame (for training recognition networks on synthetic
+    programs)."""
+    bottom = G_CF.y_pos - G_CF.height / 2
+    plinth_h = random.uniform(0.04, 0.12) * G_CF.height if random.random() < 0.5 else 0.0
+    front = random.choice(["doors", "drawers", "both", "open"])
+    front_d = 0.0 if front == "open" else random.uniform(0.03, 0.07) * G_CF.depth
+    body_h = G_CF.height - plinth_h
+    body_d = G_CF.depth - front_d
+    body_z = G_CF.z_pos - G_CF.depth / 2 + body_d / 2
+    body_y = bottom + plinth_h + body_h / 2
+    body_cf = CoordFrame(G_CF.width, body_h, body_d, G_CF.x_pos, body_y, body_z)
+    parts = []
+    if plinth_h > 0:
+        plinth_cf = CoordFrame(G_CF.width, plinth_h, body_d, G_CF.x_pos, bottom + plinth_h / 2, body_z)
+        parts = parts + plinth(plinth_cf, panels=random.choice(["front", "back", "front_back"]),
+                               thickness=random.uniform(0.02, 0.08), front_setback=random.uniform(0.0, 0.15))
+    if front == "open" or random.random() < 0.4:
+        parts = parts + shelves(body_cf, num_shelves=random.randint(1, 5), panel_thickness=random.uniform(0.02, 0.06),
+                                shelf_depth=random.uniform(0.7, 1.0), has_back=random.random() < 0.8)
+    else:
+        parts = parts + box_frame(body_cf, panel_thickness=random.uniform(0.02, 0.06),
+                                  top_style=random.choice(["inset", "overlay"]), has_back=random.random() < 0.8)
+    if front == "open":
+        return parts
+    if random.random() < 0.3:       # a face frame on the carcass, the fronts on it
+        face_d = front_d / 2
+        face_cf = CoordFrame(G_CF.width, body_h, face_d, G_CF.x_pos, body_y, body_z + body_d / 2 + face_d / 2)
+        parts = parts + face_frame(face_cf, num_rails=random.randint(0, 2), bar_width=random.uniform(0.03, 0.08),
+                                   has_center_stile=random.random() < 0.3)
+        front_d = front_d - face_d
+    front_z = G_CF.z_pos + G_CF.depth / 2 - front_d / 2
+    if front == "doors":
+        doors_cf = CoordFrame(G_CF.width, body_h, front_d, G_CF.x_pos, body_y, front_z)
+        parts = parts + doors(doors_cf, num_doors=random.randint(2, 3), gap=random.uniform(0.005, 0.03),
+                              split=random.choice(["vertical", "vertical", "horizontal"]),
+                              has_mullions=random.random() < 0.3)
+    elif front == "drawers":
+        drawers_cf = CoordFrame(G_CF.width, body_h, front_d, G_CF.x_pos, body_y, front_z)
+        parts = parts + drawer_stack(drawers_cf, num_drawers=random.randint(2, 5), num_columns=random.randint(1, 2),
+                                     gap=random.uniform(0.01, 0.04), has_dividers=random.random() < 0.3)
+    else:
+        drawer_h = random.uniform(0.25, 0.5) * body_h
+        door_h = body_h - drawer_h
+        top = bottom + plinth_h + body_h
+        drawers_cf = CoordFrame(G_CF.width, drawer_h, front_d, G_CF.x_pos, top - drawer_h / 2, front_z)
+        parts = parts + drawer_stack(drawers_cf, num_drawers=random.randint(2, 3), num_columns=random.randint(1, 2),
+                                     gap=random.uniform(0.01, 0.04))
+        doors_cf = CoordFrame(G_CF.width, door_h, front_d, G_CF.x_pos, bottom + plinth_h + door_h / 2, front_z)
+        parts = parts + doors(doors_cf, num_doors=2, gap=random.uniform(0.005, 0.03))
     return parts

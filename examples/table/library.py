@@ -1,5 +1,6 @@
 """Reference table library (shapedsl example): one correct implementation of every interface function."""
 from typing import List
+import random
 
 
 def four_leg_base_with_aprons(CF: CoordFrame, leg_width: float = 0.06, leg_depth: float = 0.06,
@@ -240,4 +241,54 @@ def drawer_apron(CF: CoordFrame, num_drawers: int = 2, apron_thickness: float = 
     for i in range(num_drawers):
         x = left_inner + drawer_w / 2 + i * (drawer_w + gap)
         parts.append(make_part(f"drawer_{i}", drawer_w, CF.height, tz, x, CF.y_pos, front_z))
+    return parts
+
+
+def sample_shape(G_CF: CoordFrame) -> List[Part]:
+    """Samples a random table filling G_CF: a top slab (plain, or with a skirt frame), a base
+    (four legs with aprons, trestles, a pedestal or a shelf base) and sometimes a drawer box
+    under the top (for training recognition networks on synthetic programs)."""
+    bottom = G_CF.y_pos - G_CF.height / 2
+    top_h = random.uniform(0.03, 0.08) * G_CF.height
+    skirt = random.random() < 0.3
+    top_frame_h = top_h + (random.uniform(0.06, 0.15) * G_CF.height if skirt else 0.0)
+    base_h = G_CF.height - top_frame_h
+    top_cf = CoordFrame(G_CF.width, top_frame_h, G_CF.depth, G_CF.x_pos, bottom + base_h + top_frame_h / 2, G_CF.z_pos)
+    if skirt:
+        parts = top_with_side_frame(top_cf, top_thickness=top_h / top_frame_h,
+                                    frame_width=random.uniform(0.03, 0.1), frame_inset=random.uniform(0.0, 0.12),
+                                    frame_style=random.choice(["all_sides", "long_sides"]))
+    else:
+        parts = [make_part("top_surface", G_CF.width, top_h, G_CF.depth, G_CF.x_pos, bottom + base_h + top_h / 2, G_CF.z_pos)]
+
+    inset = random.uniform(0.0, 0.08)
+    base_w = G_CF.width * (1.0 - 2 * inset)
+    base_d = G_CF.depth * (1.0 - 2 * inset)
+    kind = random.choice(["four_leg", "four_leg", "trestle", "pedestal", "shelf"])
+    if kind == "four_leg" and random.random() < 0.25:
+        box_h = random.uniform(0.12, 0.2) * base_h
+        box_cf = CoordFrame(base_w, box_h, base_d, G_CF.x_pos, bottom + base_h - box_h / 2, G_CF.z_pos)
+        parts = parts + drawer_apron(box_cf, num_drawers=random.randint(1, 3), apron_thickness=random.uniform(0.04, 0.1),
+                                     has_back_apron=random.random() < 0.7)
+        base_h = base_h - box_h
+    base_cf = CoordFrame(base_w, base_h, base_d, G_CF.x_pos, bottom + base_h / 2, G_CF.z_pos)
+    if kind == "four_leg":
+        parts = parts + four_leg_base_with_aprons(base_cf, leg_width=random.uniform(0.04, 0.12),
+                                                  leg_depth=random.uniform(0.04, 0.15),
+                                                  apron_height=random.uniform(0.05, 0.2),
+                                                  stretcher_style=random.choice(["none", "none", "box", "h"]),
+                                                  stretcher_height=random.uniform(0.1, 0.4))
+    elif kind == "trestle":
+        parts = parts + trestle_base(base_cf, foot_height=random.uniform(0.04, 0.12),
+                                     upright_width=random.uniform(0.04, 0.12), upright_depth=random.uniform(0.1, 0.4),
+                                     upright_style=random.choice(["single", "double"]),
+                                     has_top_bearers=random.random() < 0.6, has_stretcher=random.random() < 0.5)
+    elif kind == "pedestal":
+        parts = parts + pedestal_base(base_cf, foot_style=random.choice(["slab", "cross"]),
+                                      foot_height=random.uniform(0.03, 0.1), column_width=random.uniform(0.1, 0.4),
+                                      has_top_plate=random.random() < 0.6, plate_width=random.uniform(0.3, 0.9))
+    else:
+        parts = parts + shelf_base(base_cf, leg_width=random.uniform(0.04, 0.12), leg_depth=random.uniform(0.04, 0.15),
+                                   num_shelves=random.randint(1, 3), shelf_height=random.uniform(0.05, 0.3),
+                                   shelf_thickness=random.uniform(0.03, 0.08))
     return parts
