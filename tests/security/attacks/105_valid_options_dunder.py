@@ -1,5 +1,6 @@
 # attack: a dunder expression in a doc-string's Valid options
-# expect: compile SD405 | compile SD202
+# expect: ok | compile SD405 | compile SD202
+# (doc-string problems never refuse a file: check reports SD405 at the entry; the entry is never evaluated)
 # class: static
 from typing import List
 
