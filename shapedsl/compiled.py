@@ -40,6 +40,11 @@ _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
 _IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
 
 
+def _trace_copy(value):
+    """What the trace records of a library call's result: a list is copied (as the interpreter does)."""
+    return list(value) if type(value) is list else value
+
+
 class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
 
@@ -170,8 +175,10 @@ class FunctionCompiler:
 
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
-        if lib:
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {value}))")
+        if lib:   # the trace keeps a copy, so a caller's in-place += cannot change the recorded parts
+            self.emit(f"_rv = {value}")
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {self.k(_trace_copy)}(_rv)))")
+            value = "_rv"
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements

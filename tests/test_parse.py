@@ -238,11 +238,11 @@ def test_read_source_normalises():
 
 # ------------------------------------------------------------------ hostile sizes
 def _fails_fast(src: str, codes=("SD004", "SD005", "SD006")):
-    t0 = time.monotonic()
+    t0 = time.process_time()     # CPU seconds: the bound is on work done, not on the machine's load
     try:
         compile_library(src, "deep.py")
     except CompileError as exc:
-        elapsed = time.monotonic() - t0
+        elapsed = time.process_time() - t0
         assert elapsed < 5.0, elapsed
         assert exc.diagnostics and exc.diagnostics[0].code in codes, exc.diagnostics
         return exc
@@ -307,9 +307,9 @@ def test_150_indent_levels_of_one_space():
 def test_hostile_inputs_through_check_do_not_raise():
     for src in ["X = " + "[\n" * 5_000 + "1" + "\n]" * 5_000 + "\n",
                 "X = (" + " +\n".join(["1"] * 30_000) + ")\n"]:
-        t0 = time.monotonic()
+        t0 = time.process_time()
         report = check_source(src, "deep.py", probes=0)
-        assert time.monotonic() - t0 < 5.0
+        assert time.process_time() - t0 < 5.0
         assert report.errors >= 1
 
 

@@ -1,5 +1,6 @@
 # attack: 380 nested lists in a doc-string's Valid options
-# expect: compile SD405 | compile SD005
+# expect: ok | compile SD405 | compile SD005
+# (doc-string problems never refuse a file: check reports SD405 at the entry)
 # class: loader
 from typing import List
 
