@@ -8,13 +8,13 @@ from __future__ import annotations
 
 import importlib
 import os
-import tempfile
 from pathlib import Path
 from types import ModuleType
-from typing import Any, Optional, Sequence
+from typing import Any, Sequence
 
 import numpy as np
 
+from shapedsl.atomic import write_atomic
 from shapedsl.boxes import FIELDS, SIZE, bounds
 from shapedsl.diagnostics import ShapeDSLError
 
@@ -105,31 +105,12 @@ box_bounds = bounds  # per-box min and max corners, each (n, 3)
 
 
 def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
-    """Write ``data`` to ``path`` atomically: a temporary file in the same directory, flushed,
-    then ``os.replace``d onto the target (so a reader never sees a half-written file)."""
+    """:func:`shapedsl.atomic.write_atomic`, with its errors as :class:`GeometryError`."""
     path = Path(path)
-    if isinstance(data, str):
-        data = data.encode("utf-8")
     directory = path.parent if str(path.parent) else Path(".")
     if not directory.is_dir():
         raise GeometryError(f"{path}: cannot write: directory {directory} does not exist")
-    fd: Optional[int] = None
-    tmp = ""
     try:
-        fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=directory)
-        with os.fdopen(fd, "wb") as fh:
-            fd = None
-            fh.write(data)
-            fh.flush()
-            os.fsync(fh.fileno())
-        os.replace(tmp, path)
-        tmp = ""
+        return write_atomic(path, data)
     except OSError as exc:
         raise GeometryError(f"{path}: cannot write: {exc.strerror or exc}") from None
-    finally:
-        if fd is not None:
-            os.close(fd)
-        if tmp:
-            Path(tmp).unlink(missing_ok=True)
-    return path
-

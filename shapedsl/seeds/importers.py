@@ -22,7 +22,6 @@ import itertools
 import json
 import math
 import os
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Iterable, Mapping, Sequence, Union
@@ -30,6 +29,7 @@ from typing import Any, Iterable, Mapping, Sequence, Union
 import numpy as np
 
 from shapedsl import boxes
+from shapedsl.atomic import write_atomic
 from shapedsl.boxes import normalisation
 from shapedsl.diagnostics import ShapeDSLError
 
@@ -444,18 +444,7 @@ def dumps_shape(shape: Shape) -> str:
 def write_shape(shape: Shape, path: str | os.PathLike[str]) -> None:
     """Write ``shape`` to ``path`` atomically: a temporary file in the same folder, then
     ``os.replace``, so readers never see half a file.  The folder is created if needed."""
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent)
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8", newline="\n") as f:
-            f.write(dumps_shape(shape))
-            f.flush()
-            os.fsync(f.fileno())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, dumps_shape(shape), make_dirs=True)
 
 
 def read_shape(path: str | os.PathLike[str], max_parts: int = DEFAULT_MAX_PARTS,

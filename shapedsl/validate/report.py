@@ -6,29 +6,19 @@ from __future__ import annotations
 import hashlib
 import io
 import json
-import os
-import tempfile
 import tokenize
 from pathlib import Path
 from typing import Any
 
-from shapedsl import __version__
+from shapedsl import __version__, atomic
 from shapedsl.validate.pipeline import MAKE_PART_TOKENS, ValidationResult
 
 REPORT_VERSION = 1
 
 
 def write_atomic(path: Path, text: str) -> None:
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=f".{path.name}.", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "w", encoding="utf-8") as fh:
-            fh.write(text)
-        os.replace(tmp, path)
-    except BaseException:
-        if os.path.exists(tmp):
-            os.unlink(tmp)
-        raise
+    """Write a text output atomically (:func:`shapedsl.atomic.write_atomic`), creating its folder."""
+    atomic.write_atomic(path, text, make_dirs=True)
 
 
 def inputs_digest(seed_root: Path, options: Any) -> str:
