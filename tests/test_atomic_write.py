@@ -43,3 +43,15 @@ def test_make_dirs_and_missing_directory(tmp_path):
         write_atomic(tmp_path / "missing" / "d.txt", "d")
     assert not (tmp_path / "missing").exists()
 
+
+
+def test_every_writer_of_shapedsl_goes_through_write_atomic():
+    # one definition of the atomic write: no other module makes its own temporary file
+    from pathlib import Path
+    root = Path(__file__).resolve().parents[1]
+    sources = [*(root / "shapedsl").rglob("*.py"), *(root / "trainer").rglob("*.py"),
+               *(root / "llm").rglob("*.py")]
+    assert len(sources) > 50
+    others = [p.relative_to(root).as_posix() for p in sources
+              if p.name != "atomic.py" and "mkstemp" in p.read_text(encoding="utf-8")]
+    assert others == []

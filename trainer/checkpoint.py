@@ -5,12 +5,12 @@ from __future__ import annotations
 
 import io
 import os
-import tempfile
 from pathlib import Path
 from typing import Optional
 
 import torch
 
+from shapedsl.atomic import write_atomic
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.library import Library, load_library
 
@@ -28,15 +28,7 @@ class CheckpointError(ShapeDSLError):
 def atomic_save(obj, path: Path) -> None:
     buf = io.BytesIO()
     torch.save(obj, buf)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fd, tmp = tempfile.mkstemp(dir=path.parent, prefix=path.name + ".", suffix=".tmp")
-    try:
-        with os.fdopen(fd, "wb") as fh:
-            fh.write(buf.getvalue())
-        os.replace(tmp, path)
-    except BaseException:
-        Path(tmp).unlink(missing_ok=True)
-        raise
+    write_atomic(path, buf.getvalue(), make_dirs=True)
 
 
 def save(path: Path, model: Recognition, tok: Tokenizer, lib: Library, library_dir: Path, state: dict,

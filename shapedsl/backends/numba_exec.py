@@ -13,13 +13,13 @@ import hashlib
 import importlib.util
 import os
 import sys
-import tempfile
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Callable, Optional
 
 import numpy as np
 
+from shapedsl.atomic import write_atomic
 from shapedsl.backends.base import Declined, GridResult, NotWorthCompiling
 from shapedsl.backends.numba_codegen import Module, Unsupported
 from shapedsl.limits import DEFAULT_LIMITS, Limits
@@ -164,10 +164,7 @@ def compile_batch(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAU
     if not path.exists() and worth is not None and not worth():
         raise NotWorthCompiling("the interpreter is faster than compiling this workload")
     if not path.exists():
-        fd, tmp = tempfile.mkstemp(dir=path.parent, suffix=".tmp")
-        with os.fdopen(fd, "w") as fh:
-            fh.write(src)
-        os.replace(tmp, path)
+        write_atomic(path, src)
     modname = f"shapedsl_gen_{digest}"
     module = sys.modules.get(modname)
     if module is None:
