@@ -205,14 +205,19 @@ def _part(obj: Any, i: int, where: _Where) -> SeedPart:
     return SeedPart(label, center, size, path, tilt)  # type: ignore[arg-type]
 
 
-def _parts(value: Any, where: _Where, max_parts: int) -> tuple[SeedPart, ...]:
+def _parts(value: Any, where: _Where, max_parts: int | None) -> tuple[SeedPart, ...]:
+    """The parts of a record; ``max_parts`` None: any number (the caller decides)."""
     if not isinstance(value, list):
         raise where.error(f"'parts' must be a list, got {type(value).__name__}")
     if not value:
         raise where.error("shape has no parts")
-    if len(value) > max_parts:
-        raise where.error(f"shape has {len(value)} parts (more than max_parts={max_parts})")
+    if max_parts is not None and len(value) > max_parts:
+        raise where.error(_too_many(len(value), max_parts))
     return tuple(_part(p, i, where) for i, p in enumerate(value))
+
+
+def _too_many(n: int, max_parts: int) -> str:
+    return f"shape has {n} parts (more than max_parts={max_parts})"
 
 
 # ---------------------------------------------------------------- reading files
@@ -261,13 +266,14 @@ def _records(path: Path) -> list[tuple[Any, _Where]]:
 
 
 def _id_list(list_file: str | os.PathLike[str]) -> list[tuple[str, _Where]]:
-    """Ids from a text file, one a line; blank lines and ``#`` comments are skipped."""
+    """Ids from a text file, one a line (or several, comma-separated); blank lines and ``#``
+    comments are skipped."""
     path = Path(list_file)
     out = []
     for n, line in enumerate(_read_text(path).splitlines(), 1):
-        rid = line.split("#", 1)[0].strip()
-        if rid:
-            out.append((rid, _Where(str(path), f"id {rid!r}", n)))
+        for rid in line.split("#", 1)[0].split(","):
+            if rid.strip():
+                out.append((rid.strip(), _Where(str(path), f"id {rid.strip()!r}", n)))
     return out
 
 
@@ -282,15 +288,26 @@ def _matches(parts: Sequence[SeedPart], query: LabelQuery) -> bool:
     return all(lab in labels for lab in query)
 
 
+@dataclass(frozen=True)
+class PartnetSelection:
+    """What :func:`select_partnet_boxes` chose from a record file: the ``shapes``, the selected
+    records ``too_large`` to import as ``(id, number of parts)``, and every ``categories`` and
+    part ``labels`` the file holds (to tell a query that cannot match from one that did not)."""
+
+    shapes: list[Shape]
+    too_large: list[tuple[str, int]]
+    categories: tuple[str, ...]
+    labels: tuple[str, ...]
+
+
 def load_partnet_boxes(path: str | os.PathLike[str], ids: Iterable[str] | None = None,
                        label_query: LabelQuery = None,
                        list_file: str | os.PathLike[str] | None = None,
                        max_parts: int = DEFAULT_MAX_PARTS, category: str | None = None
                        ) -> list[Shape]:
-    """Read PartNet part-box records and return the selected ones as normalised Shapes.
-
-    ``path`` is ``labelled.json`` (a JSON list), ``unlabelled.jsonl`` (one record a line) or a
-    file of the same form; every record in it is checked.  Selection, all optional and combined:
+    """Read PartNet part-box records and return the selected ones as normalised Shapes; a
+    record with more than ``max_parts`` parts is an error (:func:`select_partnet_boxes`
+    skips them instead).  Selection, all optional and combined:
 
     - ``ids`` and ``list_file`` (one id a line, ``#`` comments): these records, in this order;
     - ``label_query``: a label (shapes having it), a collection of labels (having all of them)
@@ -300,14 +317,26 @@ def load_partnet_boxes(path: str | os.PathLike[str], ids: Iterable[str] | None =
     Without ``ids``/``list_file`` shapes come in file order.  Each shape's ``description``
     records its PartNet annotation id and ``groups`` (near-duplicate families).
     """
+    return select_partnet_boxes(path, ids, label_query, [] if list_file is None else [list_file],
+                                max_parts, category, skip_large=False).shapes
+
+
+def select_partnet_boxes(path: str | os.PathLike[str], ids: Iterable[str] | None = None,
+                         label_query: LabelQuery = None,
+                         list_files: Sequence[str | os.PathLike[str]] = (),
+                         max_parts: int = DEFAULT_MAX_PARTS, category: str | None = None,
+                         skip_large: bool = True) -> PartnetSelection:
+    """:func:`load_partnet_boxes` with any number of id ``list_files``; a selected record with
+    more than ``max_parts`` parts is left out and listed in ``too_large`` (``skip_large``) or
+    raises.  Every record of ``path`` is checked either way."""
     path = Path(path)
-    shapes: dict[str, Shape] = {}
+    records: dict[str, tuple[str, tuple[SeedPart, ...], str, _Where]] = {}
     first_seen: dict[str, str] = {}
     for obj, where in _records(path):
         obj = _fields(obj, ("id", "category", "parts"), where)
         rid = _text(obj["id"], "'id'", where)
         cat = _text(obj["category"], "'category'", where)
-        parts = _parts(obj["parts"], where, max_parts)
+        parts = _parts(obj["parts"], where, None)
         groups = obj.get("groups", [])
         if not isinstance(groups, list) or not all(isinstance(g, str) for g in groups):
             raise where.error(f"'groups' must be a list of strings, got {groups!r}")
@@ -317,19 +346,30 @@ def load_partnet_boxes(path: str | os.PathLike[str], ids: Iterable[str] | None =
         desc = f"PartNet shape {obj.get('partnet_anno_id', rid)} ({cat})"
         if groups:
             desc += "; groups: " + ", ".join(groups)
-        shapes[rid] = make_shape(rid, cat, parts, source="partnet",  # type: ignore[arg-type]
-                                 license=PARTNET_BOXES_LICENSE, description=desc)
+        records[rid] = (cat, parts, desc, where)  # type: ignore[index]
     wanted = [(i, _Where(str(path), f"id {i!r}")) for i in (ids or ())]
-    if list_file is not None:
+    for list_file in list_files:
         wanted += _id_list(list_file)
     for rid, where in wanted:
-        if rid not in shapes:
+        if rid not in records:
             raise where.error("no such record" if where.file == str(path)
                               else f"no such record in {path}")
-    chosen = [shapes[r] for r in dict.fromkeys(r for r, _ in wanted)] if wanted else list(
-        shapes.values())
-    return [s for s in chosen if _matches(s.parts, label_query)
-            and (category is None or s.category == category)]
+    chosen = list(dict.fromkeys(r for r, _ in wanted)) if wanted else list(records)
+    shapes, too_large = [], []
+    for rid in chosen:
+        cat, parts, desc, where = records[rid]
+        if not _matches(parts, label_query) or (category is not None and cat != category):
+            continue
+        if len(parts) > max_parts:
+            if not skip_large:
+                raise where.error(_too_many(len(parts), max_parts))
+            too_large.append((rid, len(parts)))
+            continue
+        shapes.append(make_shape(rid, cat, parts, source="partnet",
+                                 license=PARTNET_BOXES_LICENSE, description=desc))
+    labels = {p.label for _, parts, _, _ in records.values() for p in parts if p.label is not None}
+    return PartnetSelection(shapes, too_large, tuple(sorted({r[0] for r in records.values()})),
+                            tuple(sorted(labels)))
 
 
 # ---------------------------------------------------------------- hierarchies
