@@ -9,7 +9,7 @@ from pathlib import Path
 
 import click
 
-from shapedsl.diagnostics import ShapeDSLError
+from shapedsl.diagnostics import ShapeDSLError, read_source
 
 
 def _fail(message: str, code: int = 2):
@@ -21,12 +21,8 @@ def _sources(exc: ShapeDSLError) -> dict[str, str]:
     """The text of every file a diagnostic points into, for source lines and carets."""
     out = {}
     for d in exc.diagnostics:
-        if d.span.file not in out:
-            try:
-                raw = Path(d.span.file).read_bytes()[:2_000_000]
-                out[d.span.file] = raw.decode("utf-8", "replace").lstrip("\ufeff").replace("\r\n", "\n")
-            except OSError:
-                pass
+        if d.span.file not in out and (text := read_source(d.span.file)) is not None:
+            out[d.span.file] = text
     return out
 
 
@@ -180,18 +176,25 @@ def run(file, function, frame, param, seed):
 @click.option("--json", "as_json", is_flag=True, help="Print the report summary as JSON on stdout.")
 def validate(seed_dir, out_dir, jobs, max_params, gap, threshold, reference, compile_all, allow_python, force,
              as_json):
-    """Validate proposed implementations against seed shapes (ShapeLib stage d)."""
+    """Validate proposed implementations against seed shapes (ShapeLib stage d).
+
+    Skipped shape files and notes (applications that do not compile, calls skipped) are printed
+    on stderr.  Exit status: 0 done; 1 done, but a seed shape file could not be read and was
+    skipped; 2 usage errors or an unusable seed directory."""
     from shapedsl.validate.runner import run_validate
     report, reused = run_validate(seed_dir, out_dir, jobs=jobs, max_params=max_params, gap=gap,
                                   threshold=threshold, fast=not reference, force=force, allow_python=allow_python,
                                   **({"compile_threshold": 0} if compile_all else {}))
-    from shapedsl.validate.report import table
+    from shapedsl.validate.report import console_notes, exit_code, table
     if as_json:
         click.echo(json.dumps(report["summary"], indent=2))
     else:
         click.echo(table(report))
         out = out_dir or str(Path("out") / Path(seed_dir).resolve().name)
         click.echo(("reused the results in " if reused else "wrote ") + f"{out}/ (report.json, library.py, programs/)")
+    for line in console_notes(report):
+        click.echo(line, err=True)
+    sys.exit(exit_code(report))
 
 
 from shapedsl.geometry.commands import COMMANDS as _GEOMETRY_COMMANDS  # noqa: E402

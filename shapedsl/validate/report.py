@@ -62,14 +62,39 @@ def report_json(res: ValidationResult) -> dict:
         "functions": len(functions),
         "triplets": len(res.extraction.triplets),
         "triplets_dropped": len(res.extraction.dropped),
+        "shape_files_skipped": len(res.seed.skipped),
         "seconds": _r(res.seconds, 3),
     }
     return {"shapedsl_validate": REPORT_VERSION, "seed": str(res.seed.root),
             "options": {k: getattr(res.options, k) for k in res.options.__dataclass_fields__},
             "functions": functions, "shapes": shapes, "summary": summary,
+            "skipped": res.seed.skipped[:200],
             "notes": res.extraction.notes[:200],
             "dropped": [{"function": t.function, "shape": t.shape_id, "group": list(t.group),
                          "file": t.source, "line": t.line, "why": why} for t, why in res.extraction.dropped[:500]]}
+
+
+#: ``shapedsl validate``'s exit code when a seed shape file could not be read and was skipped
+#: (the other shapes were validated).
+EXIT_SKIPPED = 1
+
+
+def exit_code(report: dict) -> int:
+    """0, or :data:`EXIT_SKIPPED` when the run skipped a seed shape file."""
+    return EXIT_SKIPPED if report.get("skipped") else 0
+
+
+def console_notes(report: dict, limit: int = 20) -> list[str]:
+    """The lines to show on the console besides the table: skipped shape files, then notes
+    (applications that do not compile, with the reason; calls skipped, with why), at most
+    ``limit`` of each kind and a pointer to report.json for the rest."""
+    lines = []
+    for what, items in (("skipped", report.get("skipped", [])), ("note", report.get("notes", []))):
+        for item in items[:limit]:
+            lines.append(f"{what}: {item}")
+        if len(items) > limit:
+            lines.append(f"{what}: ... and {len(items) - limit} more in report.json")
+    return lines
 
 
 def table(report: dict) -> str:
@@ -186,5 +211,5 @@ def write_outputs(res: ValidationResult, out: Path, digest: str, pictures: bool 
     return rep
 
 
-__all__ = ["MAKE_PART_TOKENS", "inputs_digest", "library_source", "program_source", "report_json",
+__all__ = ["EXIT_SKIPPED", "MAKE_PART_TOKENS", "console_notes", "exit_code", "inputs_digest", "library_source", "program_source", "report_json",
            "table", "write_atomic", "write_outputs"]

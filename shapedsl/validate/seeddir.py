@@ -36,6 +36,7 @@ class SeedDir:
     interface_path: Path
     applications: dict[str, list[Path]] = field(default_factory=dict)      # shape id -> files
     implementations: dict[str, list[Path]] = field(default_factory=dict)   # function -> files
+    skipped: list[str] = field(default_factory=list)   # shape files that cannot be read, and why
 
 
 def _numbered(folder: Path) -> list[Path]:
@@ -56,21 +57,29 @@ def load_seed_dir(root: str | Path) -> SeedDir:
     if not shapes_dir.is_dir():
         raise SeedDirError(f"{root}: no shapes/ directory")
     shapes: dict[str, SeedShape] = {}
-    for path in sorted(shapes_dir.glob("*.json")):
-        shape = read_shape(path)
-        if shape.id != path.stem:
-            raise SeedDirError(f"{path}: shape id {shape.id!r} does not match the file name")
-        if shape.id in shapes:
-            raise SeedDirError(f"{path}: duplicate shape id {shape.id!r}")
+    skipped: list[str] = []
+    files = sorted(shapes_dir.glob("*.json"))
+    for path in files:
+        try:
+            shape = read_shape(path)
+            if shape.id != path.stem:
+                raise SeedDirError(f"{path}: shape id {shape.id!r} does not match the file name")
+        except ShapeDSLError as exc:            # one corrupt file: reported, the others go on
+            skipped.append(f"skipped shape file {exc}")
+            continue
         parts = tuple(Part(*p.size, *p.center, name=p.label) for p in shape.parts)
         boxes = box_array(shape.parts)
         shapes[shape.id] = SeedShape(shape.id, shape, parts, boxes, path)
     if not shapes:
-        raise SeedDirError(f"{shapes_dir}: no shape files (*.json)")
-    seed = SeedDir(root, design_text, shapes, interface)
+        raise SeedDirError(f"{shapes_dir}: no shape files (*.json)" if not files else
+                           f"{shapes_dir}: no readable shape file ({skipped[0]})")
+    seed = SeedDir(root, design_text, shapes, interface, skipped=skipped)
+    unreadable = {p.stem for p in files} - set(shapes)
     apps_dir = root / "applications"
     if apps_dir.is_dir():
         for sub in sorted(p for p in apps_dir.iterdir() if p.is_dir()):
+            if sub.name in unreadable:
+                continue                        # its shape file was skipped (reported above)
             if sub.name not in shapes:
                 raise SeedDirError(f"{sub}: applications for unknown shape {sub.name!r}")
             seed.applications[sub.name] = _numbered(sub)
