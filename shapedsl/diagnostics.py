@@ -141,6 +141,10 @@ class Diagnostic:
             out.append(f"      = hint: {self.hint}")
         return "\n".join(out)
 
+    def __str__(self) -> str:
+        """The rendered diagnostic, with its source line when the file can be read."""
+        return self.render(read_source(self.span.file))
+
     def to_json(self) -> dict:
         return {
             "code": self.code,
@@ -153,6 +157,21 @@ class Diagnostic:
             "message": self.message,
             "hint": self.hint,
         }
+
+
+#: At most this much of a file is read to show a diagnostic's source line.
+MAX_SOURCE_BYTES = 2_000_000
+
+
+def read_source(file: str) -> str | None:
+    """The text of ``file`` as diagnostics show it (BOM dropped, CRLF as LF, undecodable bytes
+    replaced, at most :data:`MAX_SOURCE_BYTES`), or None when it cannot be read."""
+    try:
+        with open(file, "rb") as fh:
+            raw = fh.read(MAX_SOURCE_BYTES)
+    except (OSError, ValueError):
+        return None
+    return raw.decode("utf-8", "replace").lstrip("\ufeff").replace("\r\n", "\n")
 
 
 def error(code: str, span: Span, message: str, hint: str | None = None) -> Diagnostic:
