@@ -2,6 +2,7 @@
 :data:`COMMANDS` for the main group to add (``for c in COMMANDS: main.add_command(c)``).
 
     shapedsl export PROGRAM|PARTS.json -o OUT.{glb,gltf,obj,stl,ply,3mf} [--no-union] [--restore-scale]
+                    [--up y|z] [--units UNIT] [--scale S]
     shapedsl render PROGRAM|PARTS.json|SEED_DIR -o OUT.png [--by function|label] [--compare OTHER]
     shapedsl metrics A B [--json]
     shapedsl deform MESH --from A.py --to B.py -o OUT
@@ -22,13 +23,21 @@ from shapedsl.geometry.palette import BY_CHOICES
 _SOURCE = click.Path(exists=True, dir_okay=False)
 
 
-def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: str, seed: int) -> None:
+def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: str, seed: int,
+            up: str | None, units: str | None, scale: float) -> None:
     """Write a program's (or parts file's) parts as a mesh: .glb .gltf .obj .stl .ply .3mf.
 
-    GLB, glTF and 3MF hold one node per part, named by its label and coloured by its function;
-    OBJ, STL and PLY hold the watertight union (every part's box with --no-union)."""
+    GLB and glTF hold one node per part, named by its label and coloured by its function;
+    3MF, OBJ, STL and PLY hold the watertight union (every part's box with --no-union; 3MF
+    colours the union's triangles by part).  One coordinate unit is one metre: 3MF is written
+    z up in millimetres, the others y up in metres, unless --up / --units say otherwise."""
+    from shapedsl.geometry.frames import output_frame
     from shapedsl.geometry.io import load_shape
     from shapedsl.geometry.mesh import export
+    try:
+        output_frame(Path(output).suffix.lower().lstrip("."), up, units, scale)
+    except ValueError as exc:
+        raise click.UsageError(str(exc)) from None
     t0 = time.perf_counter()
     shape = load_shape(source, seed)
     restore = None
@@ -38,7 +47,8 @@ def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: s
             raise GeometryInputError(f"{source}: --restore-scale: this file carries no normalization "
                                      "(seed shapes, and programs/<id>.py beside shapes/<id>.json, do)")
         restore = shape.normalization
-    path = export(shape.parts, output, union=not no_union, restore=restore, by=by, isolate=True)
+    path = export(shape.parts, output, union=not no_union, restore=restore, by=by, isolate=True,
+                  up=up, units=units, scale=scale)
     click.echo(f"wrote {path} ({len(shape.parts)} parts, {time.perf_counter() - t0:.2f} s)")
 
 
@@ -102,6 +112,15 @@ export_command = click.Command(
                      help="Map normalised coordinates back to the seed shape's original ones."),
         click.Option(["--by"], type=click.Choice(BY_CHOICES), default="function", show_default=True,
                      help="Colour parts by producing function or by label."),
+        click.Option(["--up"], type=click.Choice(["y", "z"]), default=None,
+                     help="The up axis in the file [default: z for .3mf, y otherwise]; z turns "
+                          "shapedsl's y up into z up, the front facing -y."),
+        click.Option(["--units"], default=None, metavar="UNIT",
+                     help="Length unit of the written numbers, one coordinate unit being a metre: "
+                          "micron, millimeter (mm), centimeter (cm), inch, foot, meter (m) "
+                          "[default: millimeter for .3mf, which declares it; meter otherwise]."),
+        click.Option(["--scale"], type=click.FloatRange(min=0, min_open=True), default=1.0, show_default=True,
+                     help="Multiply the coordinates first (after --restore-scale)."),
         _seed])
 
 render_command = click.Command(

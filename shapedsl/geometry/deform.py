@@ -106,20 +106,45 @@ def _deform_geometry(geom: Any, transform: np.ndarray, src: Sequence[Part], dst:
     return g
 
 
-def _rgb_of(geom: Any) -> tuple[int, int, int]:
-    """A mesh's colour for 3MF: its material's base colour, else its first face colour, else grey."""
+def _rgb_of(geom: Any) -> Any:
+    """A mesh's colour for 3MF: its face colours ((F, 3) uint8), else its material's base
+    colour, else grey."""
     visual = getattr(geom, "visual", None)
     try:
+        if visual is not None and getattr(visual, "kind", None) == "face":
+            return np.asarray(visual.face_colors)[:, :3].astype(np.uint8)
         base = getattr(getattr(visual, "material", None), "baseColorFactor", None)
         if base is not None:
             b = np.asarray(base)
             return int(b[0]), int(b[1]), int(b[2])
-        if visual is not None and getattr(visual, "kind", None) == "face":
-            c = visual.face_colors[0]
-            return int(c[0]), int(c[1]), int(c[2])
     except (AttributeError, IndexError, TypeError, ValueError):
         pass
     return (160, 160, 160)
+
+
+def _load_scene(mesh_path: Path) -> Any:
+    """The mesh file as a ``trimesh.Scene``: 3MF through :func:`shapedsl.geometry.threemf.read_3mf`
+    (into shapedsl's frame, no extra packages), everything else through ``trimesh.load``."""
+    trimesh = require("trimesh", "mesh deformation")
+    if mesh_path.suffix.lower() == ".3mf":
+        from shapedsl.geometry.threemf import ThreeMFError, read_3mf
+        try:
+            meshes = read_3mf(mesh_path.read_bytes())
+        except (ThreeMFError, OSError) as exc:
+            raise GeometryInputError(f"{mesh_path}: cannot read the 3MF: {exc}") from None
+        sc = trimesh.Scene()
+        for name, v, f, rgb in meshes:
+            m = trimesh.Trimesh(v, f, process=False)
+            m.visual.face_colors = np.c_[rgb, np.full(len(f), 255, dtype=np.uint8)]
+            sc.add_geometry(m, node_name=name, geom_name=name)
+        return sc
+    try:
+        return trimesh.load(str(mesh_path), process=False, force="scene")
+    except ImportError as exc:  # a format whose trimesh reader needs another package
+        raise GeometryInputError(f"{mesh_path}: reading '{mesh_path.suffix}' needs the Python package "
+                                 f"'{exc.name or exc}': pip install {exc.name or '<it>'}") from None
+    except Exception as exc:  # trimesh raises many types for unreadable files
+        raise GeometryInputError(f"{mesh_path}: cannot read the mesh: {exc}") from None
 
 
 def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
@@ -129,7 +154,8 @@ def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
     (format from ``out_path``'s suffix, as trimesh writes it; written atomically).
 
     The mesh must be in the frame of the programs (the normalised frame for programs made from
-    seed shapes).  Scenes keep their nodes, names and transforms: every node's vertices are
+    seed shapes); a 3MF is read back into that frame from its own (its unit, z up, and the
+    shapedsl frame it records), and a 3MF is written in the default 3MF frame of ``export``.  Scenes keep their nodes, names and transforms: every node's vertices are
     deformed in world coordinates and mapped back into the node's frame.
     """
     from shapedsl.geometry.io import load_parts
@@ -142,10 +168,7 @@ def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
     mesh_path, out_path = Path(mesh_path), Path(out_path)
     if not mesh_path.is_file():
         raise GeometryInputError(f"{mesh_path}: no such mesh file")
-    try:
-        loaded = trimesh.load(str(mesh_path), process=False, force="scene")
-    except Exception as exc:  # trimesh raises many types for unreadable files
-        raise GeometryInputError(f"{mesh_path}: cannot read the mesh: {exc}") from None
+    loaded = _load_scene(mesh_path)
     nodes = list(loaded.graph.nodes_geometry)
     if not nodes:
         raise GeometryInputError(f"{mesh_path}: holds no mesh geometry")
@@ -165,13 +188,16 @@ def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
             g.apply_transform(out.graph[nodes[0]][0])
             data = g.export(file_type=fmt)
         elif fmt == "3mf":
-            from shapedsl.geometry.threemf import export_3mf
-            meshes = []
+            from shapedsl.geometry.frames import output_frame
+            from shapedsl.geometry.threemf import Object3MF, export_3mf
+            frame = output_frame("3mf")
+            objects = []
             for node in nodes:
                 g = out.geometry[node].copy()
                 g.apply_transform(out.graph[node][0])
-                meshes.append((node, np.asarray(g.vertices), np.asarray(g.faces), _rgb_of(g)))
-            data = export_3mf(meshes)
+                objects.append(Object3MF(node, frame.to_file(np.asarray(g.vertices)), np.asarray(g.faces),
+                                         _rgb_of(g)))
+            data = export_3mf(objects, frame)
         elif fmt == "gltf":
             from trimesh.exchange.gltf import export_gltf
             data = export_gltf(out, embed_buffers=True)["model.gltf"]

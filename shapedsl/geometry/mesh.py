@@ -6,16 +6,19 @@
   corner stay separate shells (manifold3d keeps every edge 2-manifold), so the union is closed
   and consistently oriented in all cases.  Each triangle remembers the part it came from.
 * :func:`part_meshes` is a closed 8-vertex, 12-triangle box per part.
-* :func:`export` writes a file atomically (temporary file in the same directory, then
-  ``os.replace``).  GLB, glTF and 3MF get one node / object per part, named by its label
-  (``leg``, ``leg.1``, ... when labels repeat; ``part_<i>`` when unlabelled) and coloured by
-  its producing function (the palette of :mod:`shapedsl.geometry.palette`, as in renders).
-  With ``union=True`` (the default) each part's node holds that part's share of the union
-  surface (together a watertight surface without interior faces; a part hidden inside others
-  keeps an empty node in glTF and is left out of 3MF, which has no empty objects), with
-  ``union=False`` each node is the part's full box.  OBJ, STL and PLY get the union as one
-  mesh; with ``union=False`` they get every box (OBJ one ``o <name>`` object per part; STL and
-  PLY one mesh of all boxes; PLY carries per-face colours in both modes).
+* :func:`export` writes a file atomically (:mod:`shapedsl.atomic`).  GLB and glTF get one
+  node per part, named by its label (``leg``, ``leg.1``, ... when labels repeat; ``part_<i>``
+  when unlabelled) and coloured by its producing function (the palette of
+  :mod:`shapedsl.geometry.palette`, as in renders).  With ``union=True`` (the default) each
+  part's node holds that part's share of the union surface (together a watertight surface
+  without interior faces; a part hidden inside others keeps an empty node), with
+  ``union=False`` each node is the part's full box.  3MF objects must be closed solids, so with
+  ``union=True`` the 3MF holds the union as one object named ``union`` with each triangle
+  coloured by its part, and with ``union=False`` one object per part (its box, named as
+  above).  OBJ, STL and PLY get the union as one mesh; with ``union=False`` they get every box
+  (OBJ one ``o <name>`` object per part; STL and PLY one mesh of all boxes; PLY carries
+  per-face colours in both modes).  ``up``, ``units`` and ``scale`` choose the file frame
+  (:mod:`shapedsl.geometry.frames`: 3MF z up in millimetres, the others y up in metres).
 """
 from __future__ import annotations
 
@@ -29,6 +32,7 @@ import numpy as np
 from shapedsl.boxes import CENTER, SIZE
 from shapedsl.geometry._boolean import run_union
 from shapedsl.geometry._common import GeometryError, atomic_write, part_boxes, require
+from shapedsl.geometry.frames import FileFrame, output_frame
 from shapedsl.geometry.io import Normalization, restore_scale
 from shapedsl.geometry.palette import RGB, part_colours
 from shapedsl.values import Part
@@ -148,9 +152,22 @@ def _pieces(parts: Sequence[Part], union: bool, isolate: bool) -> list[tuple[np.
     return [compact(um.vertices, um.faces[order[bounds[i]:bounds[i + 1]]]) for i in range(len(parts))]
 
 
-def scene(parts: Sequence[Part], union: bool = True, by: str = "function", isolate: bool = False) -> Any:
+def _objects_3mf(parts: Sequence[Part], union: bool, by: str, isolate: bool, frame: FileFrame) -> list:
+    """3MF objects, each a closed solid: the union (a colour per triangle), or one box per part."""
+    from shapedsl.geometry.threemf import Object3MF
+    colours = np.array(part_colours(parts, by), dtype=np.uint8)
+    if union:
+        um = union_mesh(parts, isolate=isolate)
+        return [Object3MF("union", frame.to_file(um.vertices), um.faces, colours[um.face_part])]
+    return [Object3MF(name, frame.to_file(v), f, tuple(rgb))
+            for (v, f), name, rgb in zip(part_meshes(parts), node_names(parts), colours.tolist())]
+
+
+def scene(parts: Sequence[Part], union: bool = True, by: str = "function", isolate: bool = False,
+          frame: FileFrame = FileFrame()) -> Any:
     """A ``trimesh.Scene`` with one node per part (named, coloured, label/function/center/size
-    in the mesh's glTF ``extras``); a part with no surface of its own is an empty node."""
+    in the mesh's glTF ``extras``, in shapedsl's coordinates); a part with no surface of its own
+    is an empty node.  Vertices are in ``frame``."""
     trimesh = require("trimesh", "mesh export")
     from trimesh.visual import TextureVisuals
     from trimesh.visual.material import PBRMaterial
@@ -166,7 +183,7 @@ def scene(parts: Sequence[Part], union: bool = True, by: str = "function", isola
         if rgb not in materials:
             materials[rgb] = PBRMaterial(name="rgb_%02x%02x%02x" % rgb, baseColorFactor=(*rgb, 255),
                                          metallicFactor=0.0, roughnessFactor=0.8)
-        m = trimesh.Trimesh(verts, faces, process=False)
+        m = trimesh.Trimesh(frame.to_file(verts), faces, process=False)
         m.visual = TextureVisuals(material=materials[rgb])
         m.metadata.update({"label": parts[i].name, "function": parts[i].origin, "index": i,
                            **{k: v for k, v in parts[i].to_json().items() if k in ("center", "size")}})
@@ -174,7 +191,8 @@ def scene(parts: Sequence[Part], union: bool = True, by: str = "function", isola
     return sc
 
 
-def _single(parts: Sequence[Part], union: bool, by: str, isolate: bool, colours: bool) -> Any:
+def _single(parts: Sequence[Part], union: bool, by: str, isolate: bool, colours: bool,
+            frame: FileFrame) -> Any:
     trimesh = require("trimesh", "mesh export")
     rgb = np.array(part_colours(parts, by), dtype=np.uint8)
     if union:
@@ -185,7 +203,7 @@ def _single(parts: Sequence[Part], union: bool, by: str, isolate: bool, colours:
         verts = np.concatenate([v for v, _ in meshes])
         faces = np.concatenate([f + 8 * i for i, (_, f) in enumerate(meshes)])
         owner = np.repeat(np.arange(len(meshes)), 12)
-    m = trimesh.Trimesh(verts, faces, process=False)
+    m = trimesh.Trimesh(frame.to_file(verts), faces, process=False)
     if colours:
         fc = np.full((len(faces), 4), 255, dtype=np.uint8)
         fc[:, :3] = rgb[owner]
@@ -194,17 +212,24 @@ def _single(parts: Sequence[Part], union: bool, by: str, isolate: bool, colours:
 
 
 def export(parts: Sequence[Part], path: str | os.PathLike, union: bool = True,
-           restore: Optional[Normalization] = None, by: str = "function", isolate: bool = False) -> Path:
+           restore: Optional[Normalization] = None, by: str = "function", isolate: bool = False,
+           up: Optional[str] = None, units: Optional[str] = None, scale: float = 1.0) -> Path:
     """Write the parts as a mesh file; the format comes from the suffix (see :data:`FORMATS`).
 
     ``restore`` (a seed's :class:`~shapedsl.geometry.io.Normalization`) maps normalised parts
-    back to original coordinates first.  Returns the path written.
+    back to original coordinates first.  ``up`` ("y" or "z"), ``units`` (a 3MF unit name or
+    alias, e.g. "mm") and ``scale`` give the file frame; None takes the format's default
+    (:func:`shapedsl.geometry.frames.output_frame`).  Returns the path written.
     """
     path = Path(path)
     fmt = path.suffix.lower().lstrip(".")
     if fmt not in FORMATS:
         raise GeometryError(f"{path}: unknown mesh format '{path.suffix}' "
                             f"(use one of: {', '.join('.' + f for f in FORMATS)})")
+    try:
+        frame = output_frame(fmt, up, units, scale)
+    except ValueError as exc:
+        raise GeometryError(f"{path}: {exc}") from None
     parts = list(parts)
     part_boxes(parts)  # empty / degenerate inputs fail before anything is built
     if restore is not None:
@@ -212,12 +237,9 @@ def export(parts: Sequence[Part], path: str | os.PathLike, union: bool = True,
     trimesh = require("trimesh", "mesh export")
     if fmt == "3mf":
         from shapedsl.geometry.threemf import export_3mf
-        colours = part_colours(parts, by)
-        meshes = [(name, v, f, rgb) for (v, f), name, rgb
-                  in zip(_pieces(parts, union, isolate), node_names(parts), colours) if len(f)]
-        data: bytes | str = export_3mf(meshes)
+        data: bytes | str = export_3mf(_objects_3mf(parts, union, by, isolate, frame), frame)
     elif fmt in ("glb", "gltf"):
-        sc = scene(parts, union=union, by=by, isolate=isolate)
+        sc = scene(parts, union=union, by=by, isolate=isolate, frame=frame)
         if fmt == "glb":
             data = sc.export(file_type="glb")
         else:
@@ -227,9 +249,9 @@ def export(parts: Sequence[Part], path: str | os.PathLike, union: bool = True,
     elif fmt == "obj" and not union:
         sc = trimesh.Scene()
         for (v, f), name in zip(part_meshes(parts), node_names(parts)):
-            sc.add_geometry(trimesh.Trimesh(v, f, process=False), node_name=name, geom_name=name)
+            sc.add_geometry(trimesh.Trimesh(frame.to_file(v), f, process=False), node_name=name, geom_name=name)
         data = sc.export(file_type="obj", include_normals=False)
     else:
-        mesh = _single(parts, union, by, isolate, colours=(fmt == "ply"))
+        mesh = _single(parts, union, by, isolate, colours=(fmt == "ply"), frame=frame)
         data = mesh.export(file_type=fmt) if fmt != "obj" else mesh.export(file_type="obj", include_normals=False)
     return atomic_write(path, data)

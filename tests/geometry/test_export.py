@@ -10,7 +10,7 @@ import pytest
 
 from shapedsl.geometry import GeometryError, export, union_mesh
 from shapedsl.geometry.io import Normalization
-from shapedsl.geometry.mesh import FORMATS, node_names
+from shapedsl.geometry.mesh import FORMATS, edges_closed, node_names
 from shapedsl.geometry.palette import GREY, palette_for
 from shapedsl.values import Part
 
@@ -21,18 +21,21 @@ NS = {"m": "http://schemas.microsoft.com/3dmanufacturing/core/2015/02"}
 
 
 def read_3mf(path):
-    """Objects of a 3MF file as ``{name: (vertices, triangles, displaycolor)}``, parsed with
-    the standard library only (independent of the writer)."""
+    """Objects of a 3MF file as ``{name: (vertices, triangles, displaycolors)}`` (a colour per
+    triangle: its own p1, else its object's pindex), parsed with the standard library only
+    (independent of the writer)."""
     with zipfile.ZipFile(path) as z:
         assert "[Content_Types].xml" in z.namelist() and "_rels/.rels" in z.namelist()
         root = ET.fromstring(z.read("3D/3dmodel.model"))
     bases = root.findall("m:resources/m:basematerials/m:base", NS)
     out = {}
     for obj in root.findall("m:resources/m:object", NS):
+        assert obj.get("type") == "model"
         v = np.array([[float(e.get(k)) for k in "xyz"] for e in obj.findall("m:mesh/m:vertices/m:vertex", NS)])
-        f = np.array([[int(e.get(k)) for k in ("v1", "v2", "v3")]
-                      for e in obj.findall("m:mesh/m:triangles/m:triangle", NS)])
-        out[obj.get("name")] = (v, f, bases[int(obj.get("pindex"))].get("displaycolor"))
+        tris = obj.findall("m:mesh/m:triangles/m:triangle", NS)
+        f = np.array([[int(e.get(k)) for k in ("v1", "v2", "v3")] for e in tris])
+        colours = [bases[int(e.get("p1", obj.get("pindex")))].get("displaycolor") for e in tris]
+        out[obj.get("name")] = (v, f, colours)
     items = root.findall("m:build/m:item", NS)
     assert len(items) == len(out)
     return out
@@ -48,10 +51,11 @@ def test_every_format_writes_and_reloads(fmt, union, chair_parts, tmp_path):
     path = export(chair_parts, tmp_path / f"chair.{fmt}", union=union)
     assert path.is_file() and path.stat().st_size > 0
     expected = union_mesh(chair_parts).volume if union else sum(p.width * p.height * p.depth for p in chair_parts)
-    if fmt == "3mf":
+    if fmt == "3mf":                    # closed objects, z up, in millimetres
         objs = read_3mf(path)
-        assert len(objs) == len(chair_parts)
-        vol = total_volume([(v, f) for v, f, _ in objs.values()])
+        assert len(objs) == (1 if union else len(chair_parts))
+        assert all(edges_closed(f) for _, f, _ in objs.values())
+        vol = total_volume([(v, f) for v, f, _ in objs.values()]) / 1e9
     else:
         loaded = trimesh.load(path, process=False)
         meshes = list(loaded.dump()) if isinstance(loaded, trimesh.Scene) else [loaded]
@@ -103,11 +107,15 @@ def test_gltf_is_one_self_contained_file(chair_parts, tmp_path):
 
 
 def test_3mf_names_and_colours(chair_parts, tmp_path):
-    objs = read_3mf(export(chair_parts, tmp_path / "chair.3mf", by="label"))
     palette = palette_for(p.name for p in chair_parts)
+    hexa = {name: "#%02X%02X%02XFF" % rgb for name, rgb in palette.items()}
+    objs = read_3mf(export(chair_parts, tmp_path / "chair.3mf", by="label", union=False))
     for name, part in zip(node_names(chair_parts), chair_parts):
-        r, g, b = palette[part.name]
-        assert objs[name][2] == f"#{r:02X}{g:02X}{b:02X}FF"
+        assert set(objs[name][2]) == {hexa[part.name]}
+    (union,) = read_3mf(export(chair_parts, tmp_path / "u.3mf", by="label")).items()
+    um = union_mesh(chair_parts)
+    assert union[0] == "union"
+    assert union[1][2] == [hexa[chair_parts[i].name] for i in um.face_part]    # a colour per triangle
 
 
 def test_hidden_part_keeps_an_empty_node(tmp_path):
@@ -115,7 +123,7 @@ def test_hidden_part_keeps_an_empty_node(tmp_path):
     doc = json.loads(export(parts, tmp_path / "n.gltf").read_text())
     assert {n["name"] for n in doc["nodes"]} >= {"outer", "inner"}
     assert [n["name"] for n in doc["nodes"] if "mesh" in n] == ["outer"]
-    assert set(read_3mf(export(parts, tmp_path / "n.3mf"))) == {"outer"}
+    assert set(read_3mf(export(parts, tmp_path / "n.3mf"))) == {"union"}
     assert set(read_3mf(export(parts, tmp_path / "n2.3mf", union=False))) == {"outer", "inner"}
 
 
