@@ -4,6 +4,7 @@
     shapedsl export PROGRAM|PARTS.json -o OUT.{glb,gltf,obj,stl,ply,3mf} [--no-union] [--restore-scale]
                     [--up y|z] [--units UNIT] [--scale S]
     shapedsl render PROGRAM|PARTS.json|SEED_DIR -o OUT.png [--by function|label] [--compare OTHER]
+                    [--title T ...] [--size PX] [--limit N]
     shapedsl metrics A B [--json]
     shapedsl deform MESH --from A.py --to B.py -o OUT
 
@@ -13,6 +14,7 @@ main group prints as one message (exit 1); usage errors are click's (exit 2).
 from __future__ import annotations
 
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -53,19 +55,28 @@ def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: s
 
 
 def _render(source: str, output: str, by: str, compare: str | None, titles: tuple[str, ...],
-            size: int, seed: int) -> None:
+            size: int | None, limit: int, seed: int) -> None:
     """Render a shape as a PNG (three-quarter view, shaded cuboids, legend).
 
     --compare draws a second shape beside it at the same scale (titles: target, prediction).
-    SOURCE may be a seed directory: every shapes/*.json in a grid, coloured by label."""
+    SOURCE may be a seed directory: its shapes/*.json in a grid (the first --limit, by file
+    name), coloured by label, --size pixels a cell, --title over the sheet, progress on
+    stderr."""
     from shapedsl.geometry.io import load_parts
-    from shapedsl.geometry.render import render, render_seed_dir
+    from shapedsl.geometry.render import render, render_seed_dir, seed_shape_files
     if Path(source).is_dir():
         if compare:
             raise click.UsageError("--compare does not apply to a seed directory")
-        path = render_seed_dir(source, output, by="label" if by is None else by)
-        click.echo(f"wrote {path}")
+        if len(titles) > 1:
+            raise click.UsageError("a seed directory sheet takes one --title")
+        n = min(len(seed_shape_files(source)), limit or 10 ** 9)
+        with click.progressbar(length=2 * n, label=f"{n} shapes", file=sys.stderr) as bar:
+            path = render_seed_dir(source, output, by="label" if by is None else by, cell=size or 256,
+                                   title=titles[0] if titles else None, limit=limit or None,
+                                   progress=bar.update)
+        click.echo(f"wrote {path} ({n} shapes)")
         return
+    size = size or 512
     parts = load_parts(source, seed)
     other = load_parts(compare, seed) if compare else None
     path = render(parts, output, by=by or "function", compare=other, titles=list(titles) or None, size=size)
@@ -131,8 +142,10 @@ render_command = click.Command(
                      help="Colour by function (default) or label (default for a seed directory)."),
         click.Option(["--compare"], type=_SOURCE, default=None, help="A second shape, drawn beside the first."),
         click.Option(["--title", "titles"], multiple=True, help="Panel title (repeat once per panel)."),
-        click.Option(["--size"], type=click.IntRange(64, 4096), default=512, show_default=True,
-                     help="Panel size in pixels."),
+        click.Option(["--size"], type=click.IntRange(64, 4096), default=None,
+                     help="Panel size in pixels [default: 512; 256 a cell of a seed directory sheet]."),
+        click.Option(["--limit"], type=click.IntRange(0), default=100, show_default=True,
+                     help="Seed directory: draw the first N shapes (0: all)."),
         _seed])
 
 metrics_command = click.Command(

@@ -8,8 +8,8 @@ uses.  With ``compare=`` it draws two panels side by side (target, prediction) w
 and centre for both, titles over them, and one legend for both.  Images are rendered at
 ``SUPERSAMPLE`` times the size and reduced, which anti-aliases edges.
 
-:func:`render_seed_dir` draws every ``shapes/*.json`` of a seed directory in a grid, coloured by
-label, for a person to look over.
+:func:`render_seed_dir` draws the ``shapes/*.json`` of a seed directory in a grid (the first
+:data:`SHEET_LIMIT` unless told otherwise), coloured by label, for a person to look over.
 """
 from __future__ import annotations
 
@@ -17,7 +17,7 @@ import io
 import math
 import os
 from pathlib import Path
-from typing import Any, Optional, Sequence
+from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
@@ -137,19 +137,43 @@ def render(parts: Sequence[Part], path: str | os.PathLike, by: str = "function",
     return save_png(render_image(parts, by=by, compare=compare, titles=titles, size=size, legend=legend), path)
 
 
-def render_seed_dir(directory: str | os.PathLike, out_png: str | os.PathLike, columns: int = 5,
-                    cell: int = 256, by: str = "label") -> Path:
-    """A grid of every ``shapes/*.json`` shape of a seed directory (sorted by file name), one
-    scale for all cells, coloured by label, titled with id and part count, one legend."""
-    from shapedsl.geometry.io import load_shape
-    Image = require("PIL.Image", "rendering")
-    ImageDraw = require("PIL.ImageDraw", "rendering")
-    _check_by(by)
+#: How many shapes a seed-directory sheet draws unless told otherwise.
+SHEET_LIMIT = 100
+
+
+def seed_shape_files(directory: str | os.PathLike) -> list[Path]:
+    """A seed directory's ``shapes/*.json``, sorted by file name (GeometryInputError if none)."""
     folder = Path(directory)
     files = sorted((folder / "shapes").glob("*.json")) if (folder / "shapes").is_dir() else []
     if not files:
         raise GeometryInputError(f"{folder}: no shapes/*.json files (is it a seed directory?)")
-    shapes = [load_shape(f) for f in files]
+    return files
+
+
+def render_seed_dir(directory: str | os.PathLike, out_png: str | os.PathLike, columns: int = 5,
+                    cell: int = 256, by: str = "label", title: Optional[str] = None,
+                    limit: Optional[int] = SHEET_LIMIT,
+                    progress: Optional[Callable[[int], None]] = None) -> Path:
+    """A grid of the ``shapes/*.json`` shapes of a seed directory (sorted by file name; the
+    first ``limit``, None for all), one scale for all cells of ``cell`` pixels, coloured by
+    label, titled with id and part count, one legend; ``title`` over the sheet (it says "first
+    N of M" when ``limit`` cut the list).  ``progress(k)`` is called after each shape is loaded
+    and after each is drawn (2 x N calls in all)."""
+    from shapedsl.geometry.io import load_shape
+    Image = require("PIL.Image", "rendering")
+    ImageDraw = require("PIL.ImageDraw", "rendering")
+    _check_by(by)
+    if not isinstance(cell, int) or not 32 <= cell <= 4096:
+        raise GeometryError(f"sheet cell size must be an integer in [32, 4096], got {cell!r}")
+    if limit is not None and limit < 1:
+        raise GeometryError(f"limit must be >= 1, got {limit!r}")
+    every = seed_shape_files(directory)
+    files = every if limit is None else every[:limit]
+    shapes = []
+    for f in files:
+        shapes.append(load_shape(f))
+        if progress:
+            progress(1)
     boxes = [part_boxes(s.parts, s.source) for s in shapes]
     keys = {colour_key(p, by) for s in shapes for p in s.parts}
     palette = palette_for(keys)
@@ -161,13 +185,21 @@ def render_seed_dir(directory: str | os.PathLike, out_png: str | os.PathLike, co
     probe = ImageDraw.Draw(Image.new("RGB", (1, 1)))
     entries = _legend_entries(keys, by)
     legend_h = _legend(probe, entries, PAD, 0, width - 2 * PAD, font, dry=True) + PAD
-    sheet = Image.new("RGB", (width, rows * cell + legend_h), (255, 255, 255))
+    if len(files) < len(every):
+        title = f"{title + ': ' if title else ''}first {len(files)} of {len(every)} shapes"
+    top = TITLE_H if title else 0
+    sheet = Image.new("RGB", (width, top + rows * cell + legend_h), (255, 255, 255))
     draw = ImageDraw.Draw(sheet)
+    if title:
+        big = _font(16)
+        draw.text((max(PAD, (width - draw.textlength(title, font=big)) / 2), 4), title, fill=(0, 0, 0), font=big)
     for n, (shape, b) in enumerate(zip(shapes, boxes)):
-        x, y = (n % columns) * cell, (n // columns) * cell
+        x, y = (n % columns) * cell, top + (n // columns) * cell
         sheet.paste(_panel(shape.parts, b, view, by, palette), (x, y + 18))
         draw.text((x + 5, y + 3), f"{shape.id or files[n].stem}  ({len(shape.parts)} parts)",
                   fill=(0, 0, 0), font=font)
         draw.rectangle([x, y, x + cell - 1, y + cell - 1], outline=(205, 205, 205))
-    _legend(draw, entries, PAD, rows * cell + 4, width - 2 * PAD, font)
+        if progress:
+            progress(1)
+    _legend(draw, entries, PAD, top + rows * cell + 4, width - 2 * PAD, font)
     return save_png(sheet, out_png)

@@ -142,3 +142,35 @@ def test_seed_sheet(tmp_path):
     assert ink(img).mean() > 0.05
     with pytest.raises(GeometryInputError):
         render_seed_dir(tmp_path, tmp_path / "none.png")
+
+
+def test_seed_dir_command_honours_size_title_and_limit(cli, tmp_path):
+    from shapedsl.geometry.render import SHEET_LIMIT, TITLE_H
+    from shapedsl.geometry.commands import render_command
+    assert next(p for p in render_command.params if p.name == "limit").default == SHEET_LIMIT
+    n = len(list((EXAMPLES / "lamp" / "shapes").glob("*.json")))
+    assert n > 3
+    r = cli("render", EXAMPLES / "lamp", "-o", tmp_path / "s.png", "--size", "96", "--limit", "3",
+            "--title", "lamps")
+    assert r.exit_code == 0, r.output
+    assert "(3 shapes)" in r.output
+    img = Image.open(tmp_path / "s.png")
+    assert img.width == 3 * 96 and img.height > TITLE_H + 96
+    assert ink(img)[:TITLE_H].mean() > 0.005                           # the title is drawn
+    r = cli("render", EXAMPLES / "lamp", "-o", tmp_path / "all.png", "--size", "64", "--limit", "0")
+    assert r.exit_code == 0 and f"({n} shapes)" in r.output
+    img = Image.open(tmp_path / "all.png")
+    assert img.width == 5 * 64 and img.height >= -(-n // 5) * 64
+    r = cli("render", EXAMPLES / "lamp", "-o", tmp_path / "titled.png", "--size", "64", "--limit", "0",
+            "--title", "lamps")
+    assert Image.open(tmp_path / "titled.png").height == img.height + TITLE_H
+    r = cli("render", EXAMPLES / "lamp", "-o", tmp_path / "x.png", "--title", "a", "--title", "b")
+    assert r.exit_code == 2 and "one --title" in r.output
+
+
+def test_seed_sheet_progress_and_limit_note(tmp_path):
+    calls = []
+    path = render_seed_dir(EXAMPLES / "lamp", tmp_path / "p.png", cell=64, limit=2, progress=calls.append)
+    assert calls == [1] * 4
+    img = Image.open(path)
+    assert img.width == 2 * 64 and ink(img)[:20].any()                 # "first 2 of N shapes"
