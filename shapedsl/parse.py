@@ -12,6 +12,7 @@ from __future__ import annotations
 import functools
 import keyword
 import os
+import threading
 import unicodedata
 
 from lark import Lark, Token, Tree
@@ -271,10 +272,14 @@ def _expected_hint(expected) -> str | None:
     return "expected " + ", ".join(words)
 
 
+_PARSE_LOCK = threading.Lock()
+
+
 def parse_text(text: str, filename: str, start: str = "file_input") -> Tree:
     """Parse checked text; raise CompileError with a located SD1xx diagnostic on failure."""
     try:
-        return _parser().parse(text, start=start)
+        with _PARSE_LOCK:      # the parser's indenter keeps state per parse: one parse at a time
+            return _parser().parse(text, start=start)
     except UnexpectedInput as exc:
         diag = _syntax_error(exc, filename, text)
         unclosed = _Scan(text).unclosed
