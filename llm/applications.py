@@ -51,31 +51,32 @@ def run(r: Run) -> dict:
         tag = f"applications/{sid}/{k}"
         reply = r.ask(tag, "apps_first" if k == 0 else "apps_extra",
                       application_messages(r.category, interface_text, seed.shapes[sid]), sample=k)
-        ex = parse.extract_code(reply.content, tag, reply.finish_reason, want={"program"}, forbid=forbid)
-        rec = {"shape": sid, "k": k, "diagnostics": [d.header() for d in ex.diagnostics]}
-        path = r.out / "applications" / sid / f"{k}.py"
-        rejected = r.out / "rejected" / "applications" / sid / f"{k}.py"
-        if not ex.ok:
-            rec.update(status="rejected", why="no usable program() in the response")
-            if ex.code.strip():
-                r.write(str(rejected.relative_to(r.out)), HEADER + ex.code)
-        else:
-            r.write(str(path.relative_to(r.out)), HEADER + ex.code)
-            try:
-                rec.update(judge(seed, sid, path, interface))
-            except ShapeDSLError as exc:
-                rec.update(triplets=[], pruned=[], notes=[f"does not compile: {exc}"])
-            if rec["triplets"]:
-                rec["status"] = "kept"
-                if rejected.exists():
-                    os.unlink(rejected)
+        with r.work:
+            ex = parse.extract_code(reply.content, tag, reply.finish_reason, want={"program"}, forbid=forbid)
+            rec = {"shape": sid, "k": k, "diagnostics": [d.header() for d in ex.diagnostics]}
+            path = r.out / "applications" / sid / f"{k}.py"
+            rejected = r.out / "rejected" / "applications" / sid / f"{k}.py"
+            if not ex.ok:
+                rec.update(status="rejected", why="no usable program() in the response")
+                if ex.code.strip():
+                    r.write(str(rejected.relative_to(r.out)), HEADER + ex.code)
             else:
-                rec.update(status="rejected", why="no valid function application: " +
-                           "; ".join([p["why"] for p in rec["pruned"]] + rec["notes"])[:500])
-                rejected.parent.mkdir(parents=True, exist_ok=True)
-                os.replace(path, rejected)
-        r.record("applications", f"{sid}.{k}", rec)
-        return rec
+                r.write(str(path.relative_to(r.out)), HEADER + ex.code)
+                try:
+                    rec.update(judge(seed, sid, path, interface))
+                except ShapeDSLError as exc:
+                    rec.update(triplets=[], pruned=[], notes=[f"does not compile: {exc}"])
+                if rec["triplets"]:
+                    rec["status"] = "kept"
+                    if rejected.exists():
+                        os.unlink(rejected)
+                else:
+                    rec.update(status="rejected", why="no valid function application: " +
+                               "; ".join([p["why"] for p in rec["pruned"]] + rec["notes"])[:500])
+                    rejected.parent.mkdir(parents=True, exist_ok=True)
+                    os.replace(path, rejected)
+            r.record("applications", f"{sid}.{k}", rec)
+            return rec
 
     recs = r.map(one, items)
     return {"applications": len(recs), "kept": sum(x["status"] == "kept" for x in recs),

@@ -95,7 +95,8 @@ def openai_transport(config: ClientConfig) -> Transport:
         std = {k: v for k, v in params.items() if k in ("temperature", "max_tokens", "seed", "top_p")}
         try:
             resp = c.chat.completions.create(model=model, messages=messages, timeout=timeout,
-                                             extra_body=extra or None, **std)
+                                             extra_body=extra or None, extra_headers={"X-Shapedsl-Step": tag},
+                                             **std)
         except openai.RateLimitError as exc:
             raise _Transient(f"429 rate limited: {_short(exc)}") from None
         except openai.APITimeoutError:

@@ -116,12 +116,13 @@ def propose(r: Run, name: str, k: int, messages: list, forbid: frozenset, rel: s
         tag = f"{stage}/{name}/{k}" + (f"/repair{rnd}" if rnd else "")
         reply = r.ask(tag, "implementations", messages, sample=k)
         first = first or reply
-        ex = parse.extract_code(reply.content, tag, reply.finish_reason, want={name}, forbid=forbid)
-        diags = list(ex.diagnostics)
-        if ex.code.strip():
-            code = ex.code
-            report = check_source(code, str(r.out / rel), probes=8)
-            diags += report.diagnostics
+        with r.work:
+            ex = parse.extract_code(reply.content, tag, reply.finish_reason, want={name}, forbid=forbid)
+            diags = list(ex.diagnostics)
+            if ex.code.strip():
+                code = ex.code
+                report = check_source(code, rel, probes=8)      # relative: the repair prompt is the same in any --out
+                diags += report.diagnostics
         errors = [d for d in diags if d.severity is Severity.ERROR]
         history.append({"round": rnd, "errors": len(errors), "diagnostics": [d.header() for d in diags][:40]})
         if code and not errors:

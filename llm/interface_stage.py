@@ -73,7 +73,7 @@ def run(r: Run, design: str) -> dict:
         if ex.code.strip():
             code = f'"""{r.category.capitalize()} library interface, proposed by {r.models.of("interface")} ' \
                    f'(shapedsl design, stage a)."""\n' + ex.code
-            diags += interface_diagnostics(code, str(path), wanted)
+            diags += interface_diagnostics(code, "interface.py", wanted)   # the same text in any --out
         errors = [d for d in diags if d.severity is Severity.ERROR]
         history.append({"round": rnd, "diagnostics": [d.header() for d in diags]})
         if code and not errors:

@@ -30,6 +30,9 @@ def category_of(design: str, shapes: dict) -> str:
 def setup(r: Run, intent: Path, shapes_dir: Optional[Path]) -> dict:
     """Copy the design intent and the seed shapes into the output (once: they are the state)."""
     design = intent.read_text(encoding="utf-8")
+    if r.out.is_dir():               # temporary files of a killed run (every write is atomic)
+        for tmp in r.out.rglob(".*.tmp"):
+            tmp.unlink(missing_ok=True)
     if not interface_stage.design_functions(design):
         raise StageError(f"{intent}: no '## function_name' sections (docs/seed-format.md)")
     dest = r.out / "design.md"

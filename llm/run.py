@@ -70,6 +70,9 @@ class Run:
         self.progress = progress
         self.category = ""
         self._lock = threading.Lock()
+        # the requests of a stage run concurrently; what is done with their answers (parsing,
+        # checking, writing) runs one at a time, so shapedsl's caches see one caller at a time
+        self.work = threading.Lock()
         self.started = time.perf_counter()
 
     # ------------------------------------------------------------------ state

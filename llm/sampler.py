@@ -86,7 +86,7 @@ def run(r: Run) -> dict:
             reply_text = reply.content
             ex = parse.extract_code(reply.content, tag, reply.finish_reason, want={"sample_shape"},
                                     forbid=frozenset(names))
-            source, report = evaluate(library_source, ex.code, str(r.out / rel), seeds, n)
+            source, report = evaluate(library_source, ex.code, rel, seeds, n)    # relative, as in the feedback
             report["diagnostics"] = [d.header() for d in ex.diagnostics]
             r.write(rel, source)
             r.write(rel.replace(".py", ".coverage.json"), json.dumps(report, indent=1, sort_keys=True) + "\n")

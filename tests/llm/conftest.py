@@ -1,6 +1,7 @@
 """A local OpenAI-compatible server on 127.0.0.1 for the real ``openai`` client.
 
-It answers ``POST /v1/chat/completions`` from a cassette (or a fixed answer) and can be told to
+It answers ``POST /v1/chat/completions`` from a cassette, a responder (the authoring tool playing
+the model, told the step by the client's ``X-Shapedsl-Step`` header) or a fixed answer and can be told to
 misbehave for the next requests: ``"429"``, ``"500"``, ``"400"``, ``"slow"`` (answers after
 ``slow_seconds``), ``"garbage"`` (200 with a body that is not JSON), ``"nochoices"`` (JSON
 without choices).  It counts requests and the most it had in flight at once."""
@@ -20,6 +21,7 @@ class FakeServer:
     def __init__(self):
         self.faults: list[str] = []
         self.cassette = None            # a Cassette opened for replay, or None
+        self.responder = None           # a callable playing the model (llm/authoring.py's Author), or None
         self.answer = "```python\ndef f(CF: CoordFrame) -> List[Part]:\n    return []\n```"
         self.slow_seconds = 2.0
         self.delay = 0.0
@@ -86,17 +88,22 @@ class FakeServer:
                     return self._send(200, b"<html>this is not json", "application/json")
                 if fault == "nochoices":
                     return self._send(200, b'{"id": "x", "object": "chat.completion", "created": 0, "model": "m"}')
-                content = server.answer
-                if server.cassette is not None:
+                content, finish, usage = server.answer, "stop", {"prompt_tokens": 11, "completion_tokens": 7}
+                if server.responder is not None:       # plays the model: (model, messages, params, tag) -> reply
+                    params = {k: v for k, v in body.items() if k not in ("model", "messages")}
+                    got = server.responder(body["model"], body["messages"], params, 0.0,
+                                           self.headers.get("X-Shapedsl-Step", ""))
+                    content, finish, usage = got["content"], got["finish_reason"], got["usage"]
+                elif server.cassette is not None:
                     params = {k: v for k, v in body.items() if k not in ("model", "messages")}
                     hit = server.cassette.get(request_key(body["model"], body["messages"], params))
                     if hit is None:
                         return self._send(404, b'{"error": {"message": "not in the test cassette"}}')
                     content = hit["content"]
                 reply = {"id": "chatcmpl-test", "object": "chat.completion", "created": 0, "model": body["model"],
-                         "choices": [{"index": 0, "finish_reason": "stop",
+                         "choices": [{"index": 0, "finish_reason": finish,
                                       "message": {"role": "assistant", "content": content}}],
-                         "usage": {"prompt_tokens": 11, "completion_tokens": 7, "total_tokens": 18}}
+                         "usage": dict(usage, total_tokens=sum(usage.values()))}
                 return self._send(200, json.dumps(reply).encode())
 
         return Handler
@@ -104,6 +111,15 @@ class FakeServer:
 
 @pytest.fixture
 def server():
+    s = FakeServer()
+    try:
+        yield s
+    finally:
+        s.close()
+
+
+@pytest.fixture(scope="module")
+def module_server():
     s = FakeServer()
     try:
         yield s
