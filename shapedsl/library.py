@@ -24,10 +24,11 @@ from shapedsl import ir, tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
+from shapedsl.compiled_rt import CompiledRuntime
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
-from shapedsl.lower import Lowerer, _Fatal, _Scope, lower_module
+from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.parse import check_tree_shape, parse_source, parse_text
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
@@ -88,17 +89,6 @@ class FunctionInfo:
         return all(isinstance(st, ir.Pass) for st in self.defn.body)
 
 
-def _kind_of(defn: ir.FunctionDef) -> str:
-    if defn.name == "sample_shape":
-        return "sampler"
-    if defn.name == "program":
-        return "program"
-    if defn.params and defn.params[0].type is T.FRAME and (defn.returns or "").replace(" ", "") in (
-            "List[Part]", "list[Part]", "list", "List"):
-        return "library"
-    return "helper"
-
-
 def copy_in(value):
     """Copy caller data into a run: lists and dicts are rebuilt; everything else is immutable."""
     if isinstance(value, list):
@@ -134,6 +124,8 @@ def copy_out(value, where: str, depth: int = 0):
 
 
 def to_frame(cf) -> CoordFrame:
+    if type(cf) is CoordFrame and all(type(v) in _NUMBER and -_INF < v < _INF for v in cf.as_tuple()):
+        return cf                 # immutable: the caller's frame itself is safe to pass in
     if isinstance(cf, CoordFrame):
         vals = cf.as_tuple()
     elif isinstance(cf, (list, tuple)) and len(cf) == 6:
@@ -148,6 +140,24 @@ def to_frame(cf) -> CoordFrame:
     return CoordFrame(*vals)
 
 
+_INF = math.inf
+
+
+def _plain_part(p) -> bool:
+    """A Part whose sizes are finite and > 0, positions finite, name None or a str."""
+    if type(p) is not Part:
+        return False
+    w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
+    n = p.name
+    return (type(w) in _NUMBER and type(h) in _NUMBER and type(d) in _NUMBER and type(x) in _NUMBER
+            and type(y) in _NUMBER and type(z) in _NUMBER and 0 < w < _INF and 0 < h < _INF
+            and 0 < d < _INF and -_INF < x < _INF and -_INF < y < _INF and -_INF < z < _INF
+            and (n is None or type(n) is str))
+
+
+_NUMBER = (int, float)
+
+
 def validate_parts(result, where: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
     """A function's output must be a list of finite, positive-size parts."""
     if not isinstance(result, list):
@@ -155,6 +165,8 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     if len(result) > limits.parts:
         from shapedsl.diagnostics import ResourceLimitError
         raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
+    if all(_plain_part(p) for p in result):     # the common case, checked in one pass
+        return list(result)
     for i, p in enumerate(result):
         if not isinstance(p, Part):
             raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
@@ -237,16 +249,16 @@ def build_module(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMI
 def apply_python_tier(built: BuildResult) -> BuildResult:
     """With allow_python: move the functions that fail the subset to the RestrictedPython
     tier (they run in the worker process), if RestrictedPython accepts the file."""
-    if built.module is None or not any(d.is_error for d in built.diagnostics):
+    if built.module is None or not any(blocks_loading(d) for d in built.diagnostics):
         return built
-    names = tiers.python_functions(built.diagnostics, built.defs, built.module)
+    names = tiers.python_functions([d for d in built.diagnostics if blocks_loading(d)], built.defs, built.module)
     if names is None:      # an error outside every function (a class, say): all of it runs there
         names = set(built.defs)
     rp = tiers.restricted_errors(built.source, built.module.filename)
     if rp:
         built.diagnostics = built.diagnostics + rp
         return built
-    built.diagnostics = tiers.soften(built.diagnostics)
+    built.diagnostics = [tiers.soften([d])[0] if blocks_loading(d) else d for d in built.diagnostics]
     built.python = names
     return built
 
@@ -281,6 +293,7 @@ class Library:
                     for n in names:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
+        self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
@@ -319,7 +332,7 @@ class Library:
 
     def _run(self, name: str, args, kwargs, seed, limits: Limits, trace: Optional[list]):
         fn = self.state.globals[name]
-        interp = Interpreter(limits, seed=seed)
+        interp = (CompiledRuntime if self.engine == "compiled" else Interpreter)(limits, seed=seed)
         interp.trace = trace
         saved = self._snapshot()
         try:
@@ -383,8 +396,18 @@ class Library:
         call_args = list(args)
         if cf is not None:
             call_args.insert(0, to_frame(cf))
-        result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
-        return validate_parts(result, f"{name}()", info.span, limits or self.limits)
+        if info.kind == "library":        # the typed signature, before any library code runs
+            from shapedsl.arguments import check_arguments
+            check_arguments(info, call_args[1:], kwargs)
+        limits = limits or self.limits
+        if name in self.python or limits.isolate:
+            result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
+        else:
+            result = self._run(name, call_args, kwargs, seed, limits, None)
+            if type(result) is list and len(result) <= limits.parts and all(_plain_part(p) for p in result):
+                return list(result)       # parts are immutable: nothing to copy, nothing else to check
+            result = copy_out(result, f"{name}()")
+        return validate_parts(result, f"{name}()", info.span, limits)
 
     def valid_options(self, name: str, **params) -> Optional[list[int]]:
         """Evaluate a function's documented Valid options for these parameter values."""
@@ -411,7 +434,7 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     vo_ir = None
     if doc is not None and doc.valid_options is not None:
         vo_ir = _lower_valid_options(doc, defn, module, diags)
-    return FunctionInfo(defn.name, _kind_of(defn), Signature(tuple(params), defn.returns), doc,
+    return FunctionInfo(defn.name, defn.kind, Signature(tuple(params), defn.returns), doc,
                         defn.name_span, defn, vo_ir)
 
 
@@ -430,6 +453,8 @@ def _lower_valid_options(doc: DocString, defn: ir.FunctionDef, module: ir.Module
             low.scopes.append(_Scope({p.name for p in defn.params}, True, qualname=defn.name))
             low.offset = (line, col)
             expr = low.testlist(tree.children[0])
+            if any(d.is_error for d in low.diags):       # e.g. a name that is not defined
+                raise _Fatal()
         except (CompileError, _Fatal, RecursionError) as exc:
             msgs = [d.message for d in getattr(exc, "diagnostics", ())] + [d.message for d in low.diags] \
                 if isinstance(exc, _Fatal) else [d.message for d in exc.diagnostics]
@@ -448,11 +473,11 @@ def compile_library(source: bytes | str, filename: str = "<library>", limits: Li
     built = build_module(source, filename, limits, tuple(Path(d) for d in search_dirs))
     if allow_python:
         built = apply_python_tier(built)
-    if built.module is None or any(d.is_error for d in built.diagnostics):
-        raise CompileError.from_diagnostics(built.diagnostics)
+    if built.module is None or any(blocks_loading(d) for d in built.diagnostics):
+        raise CompileError.from_diagnostics([d for d in built.diagnostics if blocks_loading(d)] or built.diagnostics)
     lib = Library(built, filename, limits)
-    if any(d.is_error for d in lib.diagnostics):      # e.g. a Valid options entry that does not lower
-        raise CompileError.from_diagnostics(lib.diagnostics)
+    if any(blocks_loading(d) for d in lib.diagnostics):
+        raise CompileError.from_diagnostics([d for d in lib.diagnostics if blocks_loading(d)])
     return lib
 
 

@@ -7,7 +7,7 @@ import math
 import random
 
 import shapedsl
-from shapedsl import pyref
+from shapedsl import probe_values, pyref
 from shapedsl.library import NO_DEFAULT
 from shapedsl.values import FIELDS
 
@@ -66,7 +66,13 @@ def cpython_namespace(source: str, filename: str) -> dict:
 def parameter_sets(info, rng: random.Random, n: int = 4):
     params = [p for p in info.signature.shape_params]
     if any(p.default is NO_DEFAULT for p in params):
-        return []
+        # no defaults (LLM interfaces often have none): the values check's probes use
+        doms, missing = probe_values.domains(params)
+        if missing:
+            return []
+        base = probe_values.typical(doms)
+        return [base] + [dict(base, **{k: v}) for k, d in doms.items() for v in d.variations()] + \
+            [probe_values.draw(doms, rng) for _ in range(n)]
     base = {p.name: p.default for p in params}
     out = [dict(base)]
     for p in params:
@@ -97,3 +103,17 @@ def parameter_sets(info, rng: random.Random, n: int = 4):
                 s[p.name] = d
         out.append(s)
     return out
+
+
+def outcomes(lib, ns, rng: random.Random):
+    """Every compared case of one library: (function, kwargs, frame, seed, CPython's outcome,
+    shapedsl's outcome), for each library function and sampler."""
+    for name, info in lib.functions.items():
+        if info.kind not in ("library", "sampler"):
+            continue
+        sets = parameter_sets(info, rng) if info.kind == "library" else [{}]
+        for kwargs in sets:
+            for frame in FRAMES:
+                for seed in ((0,) if info.kind == "library" else (0, 1, 7)):
+                    yield (name, kwargs, frame, seed, run_cpython(ns, name, frame, kwargs, seed),
+                           run_shapedsl(lib, name, frame, kwargs, seed))
