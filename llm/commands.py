@@ -13,8 +13,8 @@ from shapedsl.diagnostics import ShapeDSLError
 _STAGE_CHOICES = ("describe", "interface", "applications", "implementations", "validate", "sampler", "all")
 
 
-def _fail(message: str, code: int) -> None:
-    click.echo(f"shapedsl design: {message}", err=True)
+def _fail(message: str, code: int, command: str = "design") -> None:
+    click.echo(f"shapedsl {command}: {message}", err=True)
     sys.exit(code)
 
 
@@ -147,15 +147,12 @@ def sampler_report(library, sampler_file, samples, seed, programs_dir, as_json):
     from shapedsl.llm import coverage
     lib_src = read_file(library).decode("utf-8", "replace")
     sam_src = read_file(sampler_file).decode("utf-8", "replace")
-    own = compile_library(lib_src, str(library)).library_functions
-    try:                               # a sampler file that is already a whole library
-        lib = compile_library(sam_src, str(sampler_file))
-        if not set(own) <= set(lib.library_functions):
-            raise ShapeDSLError("not a whole library")
-    except ShapeDSLError:
+    if "sample_shape" not in coverage.defined(sam_src):
+        _fail(f"{sampler_file}: no sample_shape() function", 1, "sampler-report")
+    try:
         lib = compile_library(coverage.compose(lib_src, sam_src), str(sampler_file))
-    if "sample_shape" not in lib.functions:
-        _fail(f"{sampler_file}: no sample_shape() function", 1)
+    except ShapeDSLError as exc:
+        _fail(exc.render() if exc.diagnostics else str(exc), 1, "sampler-report")
     folder = Path(programs_dir) if programs_dir else Path(library).parent / "programs"
     programs = {p.stem: p.read_text(encoding="utf-8") for p in sorted(folder.glob("*.py"))} if folder.is_dir() else {}
     seeds = coverage.seed_structures(lib_src, programs) if programs else None

@@ -25,17 +25,37 @@ from typing import Optional
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.ir import T
 from shapedsl.library import Library, compile_library
+from shapedsl.llm.parse import _DEF, _segments
 
 MAX_COMBOS = 512
+MEASURE = ("a program's structure is the multiset of its library calls, each reduced to the function and its "
+           "str, bool and int parameter values; two structures are compared by the multiset Jaccard distance "
+           "1 - |A & B| / |A | B| (0: the same calls, 1: none shared)")
 
 
 def compose(library_source: str, extra_source: str) -> str:
     """A library with a sampler or program appended: the extra's ``from library import *`` lines
-    dropped, its other imports moved to the top."""
+    dropped, its other imports moved to the top, the library's own definitions of the functions
+    the extra defines (an example library's ``sample_shape``) left out."""
     lines = extra_source.splitlines()
     imports = [ln for ln in lines if ln.startswith(("import ", "from typing import"))]
     keep = [ln for ln in lines if ln not in imports and not ln.startswith(("from library import", "from interface import"))]
-    return "\n".join(imports + [library_source.rstrip(), "", ""] + keep).strip() + "\n"
+    redefined = set(defined(extra_source))
+    lib_lines = library_source.splitlines()
+    drop = {k for s, e in _segments(lib_lines) if _def_name(lib_lines[s]) in redefined for k in range(s, e)}
+    library = "\n".join(ln for k, ln in enumerate(lib_lines) if k not in drop)
+    return "\n".join(imports + [library.rstrip(), "", ""] + keep).strip() + "\n"
+
+
+def _def_name(line: str) -> Optional[str]:
+    m = _DEF.match(line)
+    return m.group(3) if m and m.group(2) == "def" else None
+
+
+def defined(source: str) -> list[str]:
+    """The top-level functions of a source text, in order (text analysis: nothing runs)."""
+    lines = source.splitlines()
+    return [n for n in (_def_name(lines[s]) for s, _ in _segments(lines)) if n]
 
 
 def _discrete(info) -> list:
@@ -138,7 +158,7 @@ def coverage(lib: Library, n: int = 200, seed: int = 0, seeds: Optional[dict[str
     if seeds:
         seed_list = list(seeds.values())
         report["distance"] = {
-            "measure": "multiset Jaccard over calls (function + discrete parameter values)",
+            "measure": MEASURE,
             "seed_programs": len(seed_list),
             "seed_to_sample": round(sum(min((jaccard(s, x) for x in structures), default=1.0)
                                         for s in seed_list) / len(seed_list), 4),
@@ -157,7 +177,10 @@ def render(report: dict) -> str:
         for name, p in fr["params"].items():
             if p["type"] == "float":
                 rng = p["range"]
-                out.append(f"    {name} (float): used {p['min']!r}..{p['max']!r}" +
+                if p["min"] is None:
+                    out.append(f"    {name} (float): never used")
+                    continue
+                out.append(f"    {name} (float): used {p['min']:.3g}..{p['max']:.3g}" +
                            (f" of [{rng[0]}, {rng[1]}], {p['range_covered']:.0%} of the range" if rng and p['range_covered'] is not None else ""))
             else:
                 miss = p["missing"]
@@ -166,7 +189,8 @@ def render(report: dict) -> str:
         out.append("functions never used: " + ", ".join(report["unused"]))
     d = report.get("distance")
     if d:
-        out.append(f"structure distance ({d['measure']}): seed programs to nearest sample {d['seed_to_sample']}, "
-                   f"samples to nearest seed program {d['sample_to_seed']}, seed structures produced exactly "
-                   f"{d['seed_structures_hit']:.0%} of {d['seed_programs']}")
+        out.append(f"structure distance to the {d['seed_programs']} seed programs: seed programs to their nearest "
+                   f"sample {d['seed_to_sample']}, samples to their nearest seed program {d['sample_to_seed']}, "
+                   f"seed structures produced exactly {d['seed_structures_hit']:.0%}")
+        out.append(f"    ({d['measure']})")
     return "\n".join(out)
