@@ -59,11 +59,15 @@ def recorded(example, tmp_path_factory, module_server):
     module_server.responder = Author(example, base / "out")
     summary, _ = design(base / "out", Cassette(base / "cas", "record"), example,
                         base_url=module_server.base_url, api_key="k", concurrency=2)
-    return base, summary, len(module_server.requests)
+    return base, summary, len(module_server.requests), list(module_server.requests)
+
+
+def module_requests(recorded):
+    return recorded[3]
 
 
 def test_recorded_run_is_a_complete_seed_directory(recorded):
-    base, summary, requests = recorded
+    base, summary, requests, _ = recorded
     out = base / "out"
     assert requests == summary["calls"] > 0 and summary["replayed"] == 0
     for rel in ("design.md", "README.md", "interface.py", "validated/library.py", "validated/report.json",
@@ -77,6 +81,9 @@ def test_recorded_run_is_a_complete_seed_directory(recorded):
     # the shapes got their VLM descriptions; the first interface answer was repaired
     assert summary["stages"]["interface"]["repair_rounds"] == 1
     assert not list(out.rglob("*.tmp*"))
+    images = [part["image_url"]["url"] for body in module_requests(recorded) for m in body["messages"]
+              if isinstance(m["content"], list) for part in m["content"] if part["type"] == "image_url"]
+    assert len(images) == len(SHAPES) and all(u.startswith("data:image/png;base64,") for u in images)
     from shapedsl.validate.seeddir import load_seed_dir
     assert set(load_seed_dir(out).shapes) == set(SHAPES)
 
@@ -91,7 +98,7 @@ def comparable(root: Path) -> dict:
 @pytest.fixture(scope="module")
 def replayed(recorded, example, tmp_path_factory):
     """Two replays into the same --out (validate writes the seed path into its outputs)."""
-    base, summary, _ = recorded
+    base, summary, _, _ = recorded
 
     def no_network(*a, **k):
         raise AssertionError("replay touched the network")
@@ -113,7 +120,7 @@ def test_replay_is_offline_and_byte_identical(recorded, replayed):
 
 
 def test_interrupted_run_resumes_where_it_stopped(recorded, replayed, example):
-    base, summary, _ = recorded
+    base, summary, _, _ = recorded
     out, (want, _) = replayed
     shutil.rmtree(out)
     with pytest.raises(LLMError, match="budget spent"):
@@ -128,7 +135,7 @@ def test_interrupted_run_resumes_where_it_stopped(recorded, replayed, example):
 
 def test_killed_process_resumes(recorded, replayed, example):
     """SIGKILL in the middle of the applications stage, then the same command again."""
-    base, summary, _ = recorded
+    base, summary, _, _ = recorded
     out, (want, _) = replayed
     shutil.rmtree(out)
     cmd = [sys.executable, "-m", "shapedsl.cli", "design", "--intent", str(example / "design.md"),
@@ -153,7 +160,7 @@ def test_killed_process_resumes(recorded, replayed, example):
 
 def test_cli_failures_are_clear(recorded, example, tmp_path):
     from shapedsl.cli import main
-    base, _, _ = recorded
+    base, _, _, _ = recorded
     args = ["design", "--intent", str(example / "design.md"), "--shapes", str(example / "shapes"),
             "--out", str(tmp_path / "o")]
     res = CliRunner().invoke(main, args + ["--replay", str(base / "cas"), "--model", "other-model"])
@@ -167,3 +174,18 @@ def test_cli_failures_are_clear(recorded, example, tmp_path):
                              env={"OPENAI_API_KEY": "k"})
     assert res.exit_code == 1 and "cannot connect" in res.output and "Traceback" not in res.output
     assert not (tmp_path / "o" / "interface.py").exists()
+
+
+def test_baseline_mode(recorded, example, module_server, tmp_path):
+    """The LLM-only baseline: the interface, then implementations from the descriptions alone."""
+    out = tmp_path / "b"
+    module_server.responder = Author(example, out)
+    r = Run(out, client_for(None, base_url=module_server.base_url, api_key="k"), Models(**MODELS), Settings(**FAST))
+    s = run_design(r, example / "design.md", None, ("interface", "baseline"), echo=lambda s: None)
+    assert s["stages"]["baseline"]["functions"] == len(s["stages"]["interface"]["functions"])
+    assert not (out / "validated").exists() and not (out / "applications").exists()
+    from shapedsl.library import load_library
+    lib = load_library(out / "baseline" / "library.py")
+    assert set(lib.library_functions) == set(s["stages"]["interface"]["functions"])
+    sent = [m for body in module_server.requests[-s["calls"]:] for m in body["messages"]]
+    assert not any("Example 1:" in str(m["content"]) for m in sent)       # no seed shapes shown
