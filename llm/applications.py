@@ -71,8 +71,9 @@ def run(r: Run) -> dict:
                     if rejected.exists():
                         os.unlink(rejected)
                 else:
+                    reasons = [p["why"] for p in rec["pruned"]] + rec["notes"]
                     rec.update(status="rejected", why="no valid function application: " +
-                               "; ".join([p["why"] for p in rec["pruned"]] + rec["notes"])[:500])
+                               ("; ".join(reasons)[:500] if reasons else "the program calls no library function"))
                     rejected.parent.mkdir(parents=True, exist_ok=True)
                     os.replace(path, rejected)
             r.record("applications", f"{sid}.{k}", rec)
