@@ -24,3 +24,12 @@ def test_shipped_cassette_replays_the_first_stages(category, tmp_path):
     kept = list((tmp_path / "out" / "applications").rglob("*.py"))
     assert kept and (tmp_path / "out" / "interface.py").is_file()
     assert all("description" in p.read_text() for p in (tmp_path / "out" / "shapes").glob("*.json"))
+
+
+def test_shipped_chair_cassette_replays_the_baseline(tmp_path):
+    ex = ROOT / "examples" / "chair"
+    res = CliRunner().invoke(main, ["design", "--baseline", "--intent", str(ex / "design.md"),
+                                    "--out", str(tmp_path / "b"), "--replay", str(ex / "cassettes")])
+    assert res.exit_code == 0, res.output
+    from shapedsl.library import load_library
+    assert len(load_library(tmp_path / "b" / "baseline" / "library.py").library_functions) == 8
