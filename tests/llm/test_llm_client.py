@@ -143,3 +143,17 @@ def test_images_are_keyed_by_pixels(tmp_path):
     keys = [request_key("v", [{"role": "user", "content": [{"type": "image_url", "image_url": {"url": u}}]}], {})
             for u in urls]
     assert keys[0] == keys[1]
+
+
+def test_backoff_doubles_up_to_its_cap():
+    from shapedsl.llm.client import _Transient
+    waits, calls = [], []
+
+    def flaky(model, messages, params, timeout, tag):
+        calls.append(tag)
+        if len(calls) < 5:
+            raise _Transient("HTTP 503: busy")
+        return {"content": "ok", "finish_reason": "stop", "usage": {"prompt_tokens": 1, "completion_tokens": 1}}
+    c = LLMClient(ClientConfig(retries=4, backoff=1.0, backoff_max=3.0), transport=flaky, sleep=waits.append)
+    assert c.chat("m", MSG, P, "t/1").content == "ok"
+    assert waits == [1.0, 2.0, 3.0, 3.0] and c.usage.retries == 4 and c.usage.calls == 1
