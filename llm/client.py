@@ -1,8 +1,8 @@
 """The one provider layer: OpenAI-compatible chat completions through the ``openai`` SDK.
 
 :class:`LLMClient` adds what the pipeline needs around one ``chat.completions.create`` call:
-bounded retries with exponential backoff on 429, 5xx, timeouts, connection errors and
-malformed bodies; a limit on requests in flight; a per-run budget (calls and tokens, counted
+bounded retries with exponential backoff (or the server's ``Retry-After``, capped) on 429,
+5xx, timeouts, connection errors and malformed bodies; a limit on requests in flight; a per-run budget (calls and tokens, counted
 from the ``usage`` fields); and the cassette (``--record`` / ``--replay``).  Everything that
 can go wrong ends as an :class:`LLMError` with a one-line message; nothing is retried forever.
 """
@@ -27,7 +27,22 @@ class BudgetExceeded(LLMError):
 
 
 class _Transient(Exception):
-    """A failure worth retrying (429, 5xx, timeout, connection, malformed body)."""
+    """A failure worth retrying (429, 5xx, timeout, connection, malformed body); ``wait``: the
+    seconds the server asked for (``Retry-After``), if it did."""
+
+    def __init__(self, message: str, wait: Optional[float] = None):
+        super().__init__(message)
+        self.wait = wait
+
+
+def retry_after(exc) -> Optional[float]:
+    """The seconds of a ``Retry-After`` header (a number; an HTTP date is ignored), if any."""
+    try:
+        value = exc.response.headers.get("retry-after")
+        wait = float(value) if value is not None else None
+    except (AttributeError, TypeError, ValueError):
+        return None
+    return wait if wait is not None and 0 <= wait < float("inf") else None
 
 
 @dataclass(frozen=True)
@@ -98,14 +113,14 @@ def openai_transport(config: ClientConfig) -> Transport:
                                              extra_body=extra or None, extra_headers={"X-Shapedsl-Step": tag},
                                              **std)
         except openai.RateLimitError as exc:
-            raise _Transient(f"429 rate limited: {_short(exc)}") from None
+            raise _Transient(f"429 rate limited: {_short(exc)}", retry_after(exc)) from None
         except openai.APITimeoutError:
             raise _Transient(f"timed out after {timeout:g} s") from None
         except openai.APIConnectionError as exc:
             raise _Transient(f"cannot connect to {config.base_url or 'api.openai.com'}: {_short(exc)}") from None
         except openai.APIStatusError as exc:
             if exc.status_code >= 500 or exc.status_code == 408:
-                raise _Transient(f"HTTP {exc.status_code}: {_short(exc)}") from None
+                raise _Transient(f"HTTP {exc.status_code}: {_short(exc)}", retry_after(exc)) from None
             raise LLMError(f"the endpoint refused the request (HTTP {exc.status_code}): {_short(exc)}") from None
         except openai.APIResponseValidationError as exc:
             raise _Transient(f"malformed response body: {_short(exc)}") from None
@@ -199,17 +214,19 @@ class LLMClient:
         c = self.config
         wait = c.backoff
         last = ""
+        asked: Optional[float] = None
         for attempt in range(c.retries + 1):
             if attempt:
                 with self._lock:
                     self.usage.retries += 1
-                self._sleep(min(wait, c.backoff_max))
+                # the server's Retry-After when it gave one, else exponential backoff; never past the cap
+                self._sleep(min(asked if asked is not None else wait, c.backoff_max))
                 wait *= 2
             with self._slots:
                 try:
                     return self.transport(model, messages, params, c.timeout, tag)
                 except _Transient as exc:
-                    last = str(exc)
+                    last, asked = str(exc), exc.wait
         raise LLMError(f"{tag}: the endpoint failed {c.retries + 1} times; last: {last}")
 
 

@@ -24,6 +24,7 @@ class FakeServer:
         self.responder = None           # a callable playing the model (llm/authoring.py's Author), or None
         self.answer = "```python\ndef f(CF: CoordFrame) -> List[Part]:\n    return []\n```"
         self.slow_seconds = 2.0
+        self.retry_after = ""           # the Retry-After header of a "429" fault
         self.delay = 0.0
         self.requests: list[dict] = []
         self.in_flight = 0
@@ -49,9 +50,11 @@ class FakeServer:
             def log_message(self, *args):      # quiet
                 pass
 
-            def _send(self, code: int, body: bytes, ctype: str = "application/json"):
+            def _send(self, code: int, body: bytes, ctype: str = "application/json", headers: dict = {}):
                 self.send_response(code)
                 self.send_header("Content-Type", ctype)
+                for k, v in headers.items():
+                    self.send_header(k, v)
                 self.send_header("Content-Length", str(len(body)))
                 self.end_headers()
                 try:
@@ -77,7 +80,8 @@ class FakeServer:
                 if server.delay:
                     time.sleep(server.delay)
                 if fault == "429":
-                    return self._send(429, b'{"error": {"message": "rate limited", "type": "rate_limit"}}')
+                    return self._send(429, b'{"error": {"message": "rate limited", "type": "rate_limit"}}',
+                                      headers={"Retry-After": server.retry_after} if server.retry_after else {})
                 if fault == "500":
                     return self._send(500, b'{"error": {"message": "internal error"}}')
                 if fault == "400":

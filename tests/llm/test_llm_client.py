@@ -157,3 +157,13 @@ def test_backoff_doubles_up_to_its_cap():
     c = LLMClient(ClientConfig(retries=4, backoff=1.0, backoff_max=3.0), transport=flaky, sleep=waits.append)
     assert c.chat("m", MSG, P, "t/1").content == "ok"
     assert waits == [1.0, 2.0, 3.0, 3.0] and c.usage.retries == 4 and c.usage.calls == 1
+
+
+@pytest.mark.parametrize("header,want", [("0.05", 0.05), ("120", 0.5), ("Wed, 21 Oct 2015 07:28:00 GMT", 0.01)])
+def test_retry_after_of_a_429_is_honoured_up_to_the_cap(server, header, want):
+    server.faults, server.retry_after = ["429"], header
+    waits = []
+    c = LLMClient(ClientConfig(base_url=server.base_url, api_key="k", retries=2, backoff=0.01, backoff_max=0.5),
+                  sleep=waits.append)
+    assert c.chat("m", MSG, P, "t/1").content == server.answer
+    assert waits == [want]
