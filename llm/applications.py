@@ -79,7 +79,7 @@ def run(r: Run) -> dict:
             r.record("applications", f"{sid}.{k}", rec)
             return rec
 
-    recs = r.map(one, items)
+    recs = r.map(one, items, "applications")
     return {"applications": len(recs), "kept": sum(x["status"] == "kept" for x in recs),
             "rejected": sum(x["status"] == "rejected" for x in recs),
             "calls_pruned": sum(len(x.get("pruned", [])) for x in recs),

@@ -38,7 +38,7 @@ def run(r: Run) -> dict:
         r.record("baseline", f"{name}.{k}", rec)
         return rec
 
-    recs = r.map(one, items)
+    recs = r.map(one, items, "baseline")
     chosen = {}
     for rec in recs:
         if rec["written"] and (rec["function"] not in chosen or (rec["clean"] and not chosen[rec["function"]][1])):

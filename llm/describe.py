@@ -35,5 +35,5 @@ def run(r: Run) -> dict:
         r.record("describe", sid, {"description": text, "note": note})
         return "described"
 
-    done = r.map(one, sorted(shapes))
+    done = r.map(one, sorted(shapes), "describe")
     return {"shapes": len(shapes), "described": done.count("described")}

@@ -168,7 +168,7 @@ def run(r: Run) -> dict:
         r.record("implementations", f"{name}.{k}", rec)
         return rec
 
-    recs = r.map(one, items)
+    recs = r.map(one, items, "implementations")
     return {"proposals": sum("why" not in x for x in recs),
             "clean": sum(bool(x["rounds"]) and x["rounds"][-1]["errors"] == 0 for x in recs),
             "repair_calls": sum(len(x["rounds"]) - 1 for x in recs),

@@ -100,20 +100,31 @@ class Run:
     def ask(self, tag: str, model_stage: str, messages: list, sample: Optional[int] = None) -> Reply:
         return self.client.chat(self.models.of(model_stage), messages, params(self.settings, sample), tag)
 
-    def map(self, fn: Callable, items: Iterable) -> list:
+    def map(self, fn: Callable, items: Iterable, stage: str = "") -> list:
         """``fn`` over ``items`` with at most ``concurrency`` at once; results in input order.
-        The first error stops new items and is raised once the running ones end."""
+        The first error stops new items and is raised once the running ones end.  With a
+        ``stage``, progress is reported at every tenth of the items."""
         items = list(items)
-        workers = max(1, min(self.client.config.concurrency, len(items) or 1))
+        total, finished = len(items), [0]
+
+        def counted(x):
+            result = fn(x)
+            with self._lock:
+                finished[0] += 1
+                n = finished[0]
+            if stage and total >= 10 and n * 10 // total != (n - 1) * 10 // total:
+                self.progress(f"[{stage}] {n}/{total}")
+            return result
+        workers = max(1, min(self.client.config.concurrency, total or 1))
         if workers == 1:
-            return [fn(x) for x in items]
+            return [counted(x) for x in items]
         stop = threading.Event()
 
         def guarded(x):
             if stop.is_set():
                 return None
             try:
-                return fn(x)
+                return counted(x)
             except BaseException:
                 stop.set()
                 raise

@@ -167,3 +167,13 @@ def test_retry_after_of_a_429_is_honoured_up_to_the_cap(server, header, want):
                   sleep=waits.append)
     assert c.chat("m", MSG, P, "t/1").content == server.answer
     assert waits == [want]
+
+
+def test_map_reports_progress_by_tenths(tmp_path):
+    lines = []
+    r = Run(tmp_path, LLMClient(ClientConfig(concurrency=3), transport=lambda *a: None), Models(default="m"),
+            Settings(), progress=lines.append)
+    assert r.map(lambda x: x * 2, range(20), "stage") == [x * 2 for x in range(20)]
+    assert lines == [f"[stage] {n}/20" for n in range(2, 21, 2)]
+    with pytest.raises(ZeroDivisionError):
+        r.map(lambda x: 1 / (x - 3), range(8))
