@@ -23,6 +23,7 @@ function runs on the interpreter instead (``CompiledRuntime.fallbacks`` says why
 """
 from __future__ import annotations
 
+import math
 from contextlib import contextmanager
 
 from shapedsl import builtins as B
@@ -38,6 +39,13 @@ _CMP = {Op.EQ: "==", Op.NE: "!=", Op.LT: "<", Op.LE: "<=", Op.GT: ">", Op.GE: ">
         Op.NOT_IN: "not in", Op.IS: "is", Op.IS_NOT: "is not"}
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
 _IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+
+
+# built-ins whose impl, called with positional arguments only, is this Python function
+# (then check_int on an int result where ``True``): see shapedsl.builtins
+_DIRECT = {"len": (len, False), "abs": (abs, True), "round": (round, True), "int": (int, True),
+           "float": (float, False), "range": (range, False), "zip": (zip, False), "enumerate": (enumerate, False),
+           **{f"math.{n}": (getattr(math, n), False) for n in B._MATH_FLOAT_FUNCS}}
 
 
 class Unsupported(Exception):
@@ -120,8 +128,8 @@ class FunctionCompiler:
         self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
                   f"{self.k(f'more than {mc} cells allocated in one call')})")
 
-    def charge_step(self) -> None:
-        self.emit("_n = rt.steps + 1")
+    def charge_step(self, n: int = 1) -> None:
+        self.emit(f"_n = rt.steps + {n}")
         self.emit("rt.steps = _n")
         self.emit("if _n >= rt.next_check: rt._check_budget()")
 
@@ -171,7 +179,9 @@ class FunctionCompiler:
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
         if lib:
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {value}))")
+            # a shallow copy of a list, as the interpreter records: the caller may extend it in place
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, "
+                      f"_list({value}) if _type({value}) is _list else {value}))")
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
@@ -394,7 +404,9 @@ class FunctionCompiler:
         elif op is Op.MUL and floats and not inplace:
             guard = ""
         elif op in _ARITH:
-            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else f"_type({a}) is _float"
+            # numbers on both sides (or a float on the left) never reach apply's sequence checks
+            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else \
+                f"_type({a}) is _float or (_type({a}) is _int and _type({b}) in _NUM)"
         sym = _ARITH.get(op)
         if guard is not None:
             if guard:
@@ -496,7 +508,11 @@ class FunctionCompiler:
     def e_Attribute(self, node):
         fac = self.static_global(node.value)
         if isinstance(fac, B.Facade):
-            return self.k(fac.attrs[node.attr])
+            value = fac.attrs[node.attr]
+            name = self.k(value)
+            if type(value) in (int, float):      # math.pi and friends: numeric constants
+                self.known[name] = value
+            return name
         r = self.ex(node.value)
         t = self.tmp()
         sp = self.k(node.span)
@@ -589,8 +605,14 @@ class FunctionCompiler:
         if isinstance(target, UserFunction) and target.env is None:
             return self.call_user(target, node)
         fv = self.ex(f)
-        args, kwargs = self.arguments(node)
         t = self.tmp()
+        if not node.keywords:      # a nested function called with all its parameters: its entry
+            vals = [self.ex(a) for a in node.args]
+            self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
+                      f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
+            self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")
+            return t
+        args, kwargs = self.arguments(node)
         self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
         return t
 
@@ -630,9 +652,21 @@ class FunctionCompiler:
         t = self.tmp()
         if fn.name in ("Part", "CoordFrame"):
             return self.call_box(fn, node)
-        if fn.name == "len" and len(node.args) == 1 and not node.keywords:
-            a = self.ex(node.args[0])
-            self.raising(f"{t} = _len({a})", node.span)
+        direct = _DIRECT.get(fn.name)
+        if direct is not None and not node.keywords and (fn.name != "enumerate" or len(node.args) == 1):
+            pyfn, checked = direct
+            args = [self.ex(a) for a in node.args]
+            self.raising(f"{t} = {self.k(pyfn)}({', '.join(args)})", node.span)
+            if checked:
+                self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
+            return t
+        if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
+            args = [self.ex(a) for a in node.args]         # what _minmax does with 2+ arguments
+            self.charge_step(len(args))
+            for a in args:
+                self.emit(f"if _type({a}) in _CONT: rt.deep_check({a})")
+            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({', '.join(args)})", node.span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
             return t
         args, kwargs = self.arguments(node)
         self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
@@ -684,6 +718,19 @@ class FunctionCompiler:
             else:                                  # a list or dict default: restored per call
                 args.append(f"{self.k(target)}.defaults[{i - n_required}]")
         t = self.tmp()
+        shim = _part_shim(target)
+        if shim is not None:       # make_part and its like: the callee's few steps, inline
+            fields, name, span = shim
+            self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
+                      f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
+            self.charge_step(2)    # the call and its return statement, with no span between
+            self.emit(f"rt.span = {self.k(span)}")
+            self.emit("_n = rt.parts + 1")
+            self.emit("rt.parts = _n")
+            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
+            self.emit(f"{t} = _new_part({', '.join(args[i] for i in fields)}, "
+                      f"{'None' if name is None else args[name]}, rt.origin)")
+            return t
         self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
         return t
 
@@ -746,6 +793,30 @@ class FunctionCompiler:
                     self.emit(f"yield {self.ex(node.elt)}")
         self.emit("except _PYE as _e:")
         self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
+
+
+def _part_shim(fn: UserFunction):
+    """For a helper whose body is only ``return Part(p, q, ...)`` of its own parameters (the
+    prelude's make_part): the parameter index of each Part field, of the name (or None) and
+    the return statement's span; None for any other function."""
+    d = fn.defn
+    if fn.is_library or len(d.body) != 1 or type(d.body[0]) is not ir.Return:
+        return None
+    call = d.body[0].value
+    if type(call) is not ir.Call or type(call.func) is not ir.Name or call.func.scope is not Scope.BUILTIN \
+            or call.func.id != "Part":
+        return None
+    index = {p.name: i for i, p in enumerate(d.params)}
+    names = list(call.args) + [kw.value for kw in call.keywords]
+    if not all(type(a) is ir.Name and a.scope is Scope.LOCAL and a.depth == 0 and a.id in index for a in names):
+        return None
+    try:
+        bound = B._bind_box("Part", list(range(len(call.args))),
+                            {kw.name: len(call.args) + j for j, kw in enumerate(call.keywords)}, ("name",))
+    except TypeError:
+        return None
+    fields = tuple(index[names[bound[k]].id] for k in FIELDS)
+    return fields, (index[names[bound["name"]].id] if "name" in bound else None), d.body[0].span
 
 
 def _target_names(t):

@@ -52,7 +52,7 @@ def _new_frame(w, h, d, x, y, z) -> CoordFrame:
 class _Closure(UserFunction):
     """A nested function made by generated code: a UserFunction (same type name in every
     message) whose ``entry`` is the generated Python closure."""
-    __slots__ = ("entry",)
+    __slots__ = ("entry", "arity")
 
 
 _Closure.__name__ = _Closure.__qualname__ = "UserFunction"
@@ -62,6 +62,7 @@ _CLOSED = object()      # the env of a closure: never None, so it is never compi
 def _closure(defn, state, defaults, entry) -> _Closure:
     fn = _Closure(defn, state, _CLOSED, defaults)
     fn.entry = entry
+    fn.arity = -1 if defaults else len(defn.params)    # called with this many: no binding to do
     return fn
 
 
@@ -79,6 +80,7 @@ _BASE = {
     "_tuple": tuple, "_NUM": (int, float), "_CONT": (list, tuple, dict), "_ALLOC": (list, tuple, dict, str),
     "_INDEXABLE": (list, tuple, dict, str), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
+    "_CLOSURE": _Closure,
 }
 
 # (id of the function, limits) -> (function, entry or None, reason); the function is kept alive

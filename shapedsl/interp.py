@@ -39,6 +39,9 @@ class _Raised(Exception):
         self.type_name, self.message, self.span = type_name, message, span
 
 
+GUARDED = (_Raised, LimitExceeded, RecursionError, MemoryError)   # what ends a run, made public by _guard
+
+
 class Env:
     __slots__ = ("vars", "parent")
 
@@ -184,14 +187,18 @@ class Interpreter:
     def _guard(self, thunk, call_name: str):
         try:
             return thunk()
-        except _Raised as exc:
-            raise UserCodeError(exc.type_name, exc.message, exc.span, call=call_name) from None
-        except LimitExceeded as exc:
-            raise ResourceLimitError(exc.resource, str(exc), self.span) from None
-        except RecursionError:
-            raise ResourceLimitError("call_depth", "nesting too deep at run time", self.span) from None
-        except MemoryError:
-            raise ResourceLimitError("memory", "out of memory", self.span) from None
+        except GUARDED as exc:
+            raise self.public_error(exc, call_name) from None
+
+    def public_error(self, exc: BaseException, call_name: str):
+        """The public exception for one of :data:`GUARDED` that ended a run."""
+        if isinstance(exc, _Raised):
+            return UserCodeError(exc.type_name, exc.message, exc.span, call=call_name)
+        if isinstance(exc, LimitExceeded):
+            return ResourceLimitError(exc.resource, str(exc), self.span)
+        if isinstance(exc, RecursionError):
+            return ResourceLimitError("call_depth", "nesting too deep at run time", self.span)
+        return ResourceLimitError("memory", "out of memory", self.span)
 
     def init_module(self, module: ir.Module, globals_: dict) -> ModuleState:
         """Bind a module's functions and evaluate its constants, in source order."""

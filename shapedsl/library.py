@@ -25,6 +25,7 @@ from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, 
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
 from shapedsl.compiled_rt import CompiledRuntime
+from shapedsl.fastcall import make_plan, plain_parts
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
@@ -34,6 +35,7 @@ from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
 NO_DEFAULT = object()
+_NO_PLAN = object()
 
 
 @dataclass(frozen=True)
@@ -143,18 +145,6 @@ def to_frame(cf) -> CoordFrame:
 _INF = math.inf
 
 
-def _plain_part(p) -> bool:
-    """A Part whose sizes are finite and > 0, positions finite, name None or a str."""
-    if type(p) is not Part:
-        return False
-    w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
-    n = p.name
-    return (type(w) in _NUMBER and type(h) in _NUMBER and type(d) in _NUMBER and type(x) in _NUMBER
-            and type(y) in _NUMBER and type(z) in _NUMBER and 0 < w < _INF and 0 < h < _INF
-            and 0 < d < _INF and -_INF < x < _INF and -_INF < y < _INF and -_INF < z < _INF
-            and (n is None or type(n) is str))
-
-
 _NUMBER = (int, float)
 
 
@@ -165,7 +155,7 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     if len(result) > limits.parts:
         from shapedsl.diagnostics import ResourceLimitError
         raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
-    if all(_plain_part(p) for p in result):     # the common case, checked in one pass
+    if plain_parts(result, limits.parts):     # the common case, checked in one pass
         return list(result)
     for i, p in enumerate(result):
         if not isinstance(p, Part):
@@ -295,6 +285,7 @@ class Library:
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
+        self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
@@ -358,6 +349,15 @@ class Library:
         return parts, calls_from_trace(self, [(n, copy_out(b, f"{n}()"), copy_out(r, f"{n}()"))
                                               for n, b, r in trace])
 
+    def batch(self, name: str, frames, paramsets: Optional[list] = None, limits: Optional[Limits] = None,
+              backend: str = "auto"):
+        """Run library function ``name`` on every frame (an (n, 6) array: width, height, depth,
+        x, y, z) with every parameter set (dicts; missing parameters take their defaults):
+        a :class:`shapedsl.batch.Batch` of NumPy arrays (parts, offsets, ok) in frame-major
+        order, equal to calling :meth:`call` on each, on the best available backend."""
+        from shapedsl.batch import run_batch
+        return run_batch(self, name, frames, paramsets, limits, backend)
+
     def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None):
         """Yield ``n`` executed programs of ``sampler`` (:class:`shapedsl.sampling.SampledProgram`):
         seeds ``seed, seed + 1, ...``; seeds whose run raises are skipped."""
@@ -390,6 +390,20 @@ class Library:
         ``seed`` seeds this call's own ``random`` generator: ``random`` then behaves exactly as
         after ``random.seed(seed)`` in CPython.  Host ``random`` state is never touched.
         """
+        if limits is None:
+            limits = self.limits
+        plan = self._plans.get(name, _NO_PLAN)
+        if plan is _NO_PLAN:
+            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
+        if plan is not None and self.engine == "compiled" and not limits.isolate:
+            vals = plan.bind(cf, args, kwargs)     # None: something to check or copy the long way
+            if vals is not None:
+                result, ran = plan.run(vals, seed, limits)
+                if ran:
+                    if plain_parts(result, limits.parts):
+                        return result     # a fresh list of immutable parts: nothing to copy
+                    return validate_parts(copy_out(result, f"{name}()"), f"{name}()",
+                                          self.functions[name].span, limits)
         info = self.functions.get(name)
         if info is None:
             return self.call_raw(name)  # raises the "no function" error
@@ -399,12 +413,11 @@ class Library:
         if info.kind == "library":        # the typed signature, before any library code runs
             from shapedsl.arguments import check_arguments
             check_arguments(info, call_args[1:], kwargs)
-        limits = limits or self.limits
         if name in self.python or limits.isolate:
             result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
         else:
             result = self._run(name, call_args, kwargs, seed, limits, None)
-            if type(result) is list and len(result) <= limits.parts and all(_plain_part(p) for p in result):
+            if plain_parts(result, limits.parts):
                 return list(result)       # parts are immutable: nothing to copy, nothing else to check
             result = copy_out(result, f"{name}()")
         return validate_parts(result, f"{name}()", info.span, limits)

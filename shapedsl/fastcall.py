@@ -1,0 +1,136 @@
+"""The fast lane of ``Library.call``: a call plan made once per function, so that a call whose
+frame and arguments are plain values costs little more than the generated code it runs.
+
+A :class:`CallPlan` holds what ``Library.call`` would otherwise work out on every call: the
+function's compiled entry (``shapedsl.compiled_rt``), the index of each parameter, the Python
+types its typed signature accepts, its enum options, and its defaults.  :meth:`CallPlan.bind`
+checks a call's frame and arguments against those and returns the entry's positional arguments,
+or None when anything is unusual (an int frame field, a NaN, an unknown keyword, a value of
+another type, a list): the caller then takes the general path, which raises the precise error
+(``shapedsl.arguments.check_arguments``, ``copy_in``, ``bind_args``) or does the general work.
+So the fast lane accepts a subset of what the general path accepts, and computes the same.
+"""
+from __future__ import annotations
+
+from operator import attrgetter
+from typing import Callable, Optional
+
+from shapedsl.compiled_rt import CompiledRuntime, compiled_entry
+from shapedsl.interp import GUARDED
+from shapedsl.ir import T
+from shapedsl.limits import Limits
+from shapedsl.values import CoordFrame, Part
+
+_INF = float("inf")
+_MISSING = object()
+_PLAIN = (int, float, str, bool, type(None))      # values copy_in returns as they are
+# what check_arguments accepts per parameter type (bool is not an int here, as there)
+_ACCEPTS = {T.FLOAT: frozenset((int, float)), T.INT: frozenset((int,)), T.BOOL: frozenset((bool,)),
+            T.STR: frozenset((str,))}
+_ANY = frozenset(_PLAIN)
+
+
+class CallPlan:
+    """How to call one function of one library quickly (see the module doc)."""
+    __slots__ = ("name", "fn", "n_params", "index", "accepts", "options", "defaults", "checked",
+                 "limits", "entry")
+
+    def __init__(self, info, fn):
+        params = info.signature.params
+        self.name, self.fn = info.name, fn
+        self.n_params = len(params)
+        self.index = {p.name: i for i, p in enumerate(params) if i > 0}
+        self.checked = info.kind == "library"     # the typed signature binds at the boundary
+        self.accepts = tuple(_ACCEPTS.get(p.type, _ANY) if self.checked else _ANY for p in params)
+        self.options = tuple(frozenset(p.options) if p.options and p.type is T.STR and self.checked else None
+                             for p in params)
+        self.defaults = tuple(p.default if p.has_default else _MISSING for p in params)
+        self.limits: Optional[Limits] = None
+        self.entry: Optional[Callable] = None
+
+    def bind(self, cf, args: tuple, kwargs: dict) -> Optional[list]:
+        """The entry's arguments for ``(cf, *args, **kwargs)``, or None (take the general path)."""
+        if type(cf) is not CoordFrame:
+            return None
+        w, h, d, x, y, z = cf.width, cf.height, cf.depth, cf.x_pos, cf.y_pos, cf.z_pos
+        if not (type(w) is float and type(h) is float and type(d) is float and type(x) is float
+                and type(y) is float and type(z) is float and -_INF < w + h + d + x + y + z < _INF):
+            return None
+        n = len(args) + 1
+        if n > self.n_params:
+            return None
+        vals = list(self.defaults)
+        vals[0] = cf
+        accepts, options = self.accepts, self.options
+        for i, v in enumerate(args, 1):
+            t = type(v)
+            if t not in accepts[i] or (t is float and not -_INF < v < _INF) \
+                    or (options[i] is not None and v not in options[i]):
+                return None
+            vals[i] = v
+        if kwargs:
+            index = self.index
+            for k, v in kwargs.items():
+                i = index.get(k)
+                if i is None or i < n:
+                    return None
+                t = type(v)
+                if t not in accepts[i] or (t is float and not -_INF < v < _INF) \
+                        or (options[i] is not None and v not in options[i]):
+                    return None
+                vals[i] = v
+        if _MISSING in vals:
+            return None
+        return vals
+
+    def run(self, vals: list, seed, limits: Limits):
+        """Run the compiled entry on bound arguments; None when the function has no compiled
+        entry under these limits (the caller takes the general path)."""
+        if limits is not self.limits:
+            self.limits, self.entry = limits, compiled_entry(self.fn, limits)
+        entry = self.entry
+        if entry is None:
+            return None, False
+        rt = CompiledRuntime(limits, seed=seed)
+        try:
+            return entry(rt, *vals), True
+        except GUARDED as exc:
+            raise rt.public_error(exc, self.name) from None
+
+
+def make_plan(lib, name: str) -> Optional[CallPlan]:
+    """A plan for ``lib``'s function ``name``, or None when its calls must take the general
+    path: the RestrictedPython tier, a first parameter that is not a frame, or a module with
+    mutable state (lists or dicts in globals or defaults, restored around every call)."""
+    info = lib.functions[name]
+    params = info.signature.params
+    if name in lib.python or info.signature.frame_param is None:
+        return None
+    lib._snapshot()
+    mutable_globals, mutable_defaults = lib._mutable
+    if mutable_globals or mutable_defaults:
+        return None
+    if any(p.has_default and type(p.default) not in _PLAIN for p in params):
+        return None
+    return CallPlan(info, lib.state.globals[name])
+
+
+def plain_parts(result, limit: int, _type=type, _Part=Part, _float=float, _str=str) -> bool:
+    """Whether a run's result is a list of at most ``limit`` parts whose fields are floats, sizes
+    positive, all finite, names None or a str: a subset of what ``validate_parts`` accepts (int
+    fields, or floats whose sum overflows, take its general loop), checked fast."""
+    if _type(result) is not list or len(result) > limit:
+        return False
+    get = _FIELDS
+    for p in result:
+        if _type(p) is not _Part:
+            return False
+        w, h, d, x, y, z, n = get(p)
+        if not (_type(w) is _float and _type(h) is _float and _type(d) is _float and _type(x) is _float
+                and _type(y) is _float and _type(z) is _float and w > 0.0 and h > 0.0 and d > 0.0
+                and -_INF < w + h + d + x + y + z < _INF and (n is None or _type(n) is _str)):
+            return False
+    return True
+
+
+_FIELDS = attrgetter("width", "height", "depth", "x_pos", "y_pos", "z_pos", "name")
