@@ -47,6 +47,12 @@ _DIRECT = {"len": (len, False), "abs": (abs, True), "round": (round, True), "int
            "float": (float, False), "range": (range, False), "zip": (zip, False), "enumerate": (enumerate, False),
            **{f"math.{n}": (getattr(math, n), False) for n in B._MATH_FLOAT_FUNCS}}
 
+# random functions whose _rng_method, for positional arguments, is the generator's own method
+# (choice after charging the sequence's length; randint/randrange then check_int)
+_RANDOM_DIRECT = frozenset(f"random.{n}" for n in ("random", "uniform", "randint", "randrange", "choice", "gauss",
+                                                    "normalvariate", "triangular", "betavariate", "expovariate",
+                                                    "lognormvariate"))
+
 
 class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
@@ -431,6 +437,14 @@ class FunctionCompiler:
             self.ind += 1
         if inplace:
             self.emit(f"{t} = rt._inplace({self.k(op)}, {a}, {b}, {self.k(span)})")
+        elif op is Op.ADD and not floats:
+            # list + list within the length limit: what apply computes, without its checks
+            self.emit(f"if _type({a}) is _list and _type({b}) is _list and "
+                      f"_len({a}) + _len({b}) <= {self.limits.list_length}: {t} = {a} + {b}")
+            self.emit("else:")
+            with self.block():
+                self.raising(f"{t} = _apply({self.k(op)}, ({a}, {b}), _L)", span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
         else:
             self.raising(f"{t} = _apply({self.k(op)}, ({a}, {b}), _L)", span)
             self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
@@ -660,6 +674,8 @@ class FunctionCompiler:
             if checked:
                 self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
             return t
+        if fn.name in _RANDOM_DIRECT and not node.keywords and (fn.name != "random.choice" or len(node.args) == 1):
+            return self.call_random(fn, node, t)
         if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
             args = [self.ex(a) for a in node.args]         # what _minmax does with 2+ arguments
             self.charge_step(len(args))
@@ -671,6 +687,31 @@ class FunctionCompiler:
         args, kwargs = self.arguments(node)
         self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
         self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def call_random(self, fn: B.Builtin, node, t: str) -> str:
+        """``random.<name>(positional args)`` on the run's generator, as ``_rng_method`` does it:
+        no generator (a call without a seed) takes the built-in's own path, which raises."""
+        args = [self.ex(a) for a in node.args]
+        g = self.tmp()
+        self.emit(f"{g} = rt._rng")
+        self.emit(f"if {g} is _UNSEEDED: {g} = rt.rng")
+        self.emit(f"if {g} is None:")
+        with self.block():
+            self.raising(f"{t} = {self.k(fn)}.impl(rt, [{', '.join(args)}], {{}})", node.span)
+        self.emit("else:")
+        with self.block():
+            method = fn.name.split(".")[1]
+            if method == "choice":
+                self.emit(f"_c = _len({args[0]}) if _type({args[0]}) in _SIZED else 1")
+                self.emit("_n = rt.steps + _c")
+                self.emit("rt.steps = _n")
+                self.emit("if _n >= rt.next_check: rt._check_budget()")
+            self.raising(f"{t} = {g}.{method}({', '.join(args)})", node.span)
+            if method in ("randint", "randrange"):
+                self.emit(f"if not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
+        if method == "choice":
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
         return t
 
     def call_box(self, fn: B.Builtin, node):

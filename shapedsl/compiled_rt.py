@@ -12,7 +12,7 @@ from typing import Callable, Optional
 
 from shapedsl import builtins as B
 from shapedsl.compiled import FunctionCompiler, Unsupported
-from shapedsl.interp import _PY_ERRORS, Interpreter, ModuleState, UserFunction, _pyerr, _Raised, bind_args, unbound_error
+from shapedsl.interp import _PY_ERRORS, _UNSEEDED, Interpreter, ModuleState, UserFunction, _pyerr, _Raised, bind_args, unbound_error
 from shapedsl.limits import Limits
 from shapedsl.ops import LimitExceeded, apply, check_int, check_size
 from shapedsl.values import CoordFrame, Part, _Box
@@ -80,7 +80,7 @@ _BASE = {
     "_tuple": tuple, "_NUM": (int, float), "_CONT": (list, tuple, dict), "_ALLOC": (list, tuple, dict, str),
     "_INDEXABLE": (list, tuple, dict, str), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
-    "_CLOSURE": _Closure,
+    "_CLOSURE": _Closure, "_UNSEEDED": _UNSEEDED, "_SIZED": (list, tuple, str, dict, range),
 }
 
 # (id of the function, limits) -> (function, entry or None, reason); the function is kept alive

@@ -33,7 +33,7 @@ _ANY = frozenset(_PLAIN)
 class CallPlan:
     """How to call one function of one library quickly (see the module doc)."""
     __slots__ = ("name", "fn", "n_params", "index", "accepts", "options", "defaults", "checked",
-                 "limits", "entry")
+                 "limits", "entry", "frame", "required")
 
     def __init__(self, info, fn):
         params = info.signature.params
@@ -45,17 +45,25 @@ class CallPlan:
         self.options = tuple(frozenset(p.options) if p.options and p.type is T.STR and self.checked else None
                              for p in params)
         self.defaults = tuple(p.default if p.has_default else _MISSING for p in params)
+        self.required = _MISSING in self.defaults[1:]     # some parameter after the frame has no default
+        self.frame = None                                  # the last frame that passed bind's check
         self.limits: Optional[Limits] = None
         self.entry: Optional[Callable] = None
 
     def bind(self, cf, args: tuple, kwargs: dict) -> Optional[list]:
         """The entry's arguments for ``(cf, *args, **kwargs)``, or None (take the general path)."""
-        if type(cf) is not CoordFrame:
-            return None
-        w, h, d, x, y, z = cf.width, cf.height, cf.depth, cf.x_pos, cf.y_pos, cf.z_pos
-        if not (type(w) is float and type(h) is float and type(d) is float and type(x) is float
-                and type(y) is float and type(z) is float and -_INF < w + h + d + x + y + z < _INF):
-            return None
+        if cf is not self.frame:           # frames are immutable: one that passed, passes
+            if type(cf) is not CoordFrame:
+                return None
+            w, h, d, x, y, z = cf.width, cf.height, cf.depth, cf.x_pos, cf.y_pos, cf.z_pos
+            if not (type(w) is float and type(h) is float and type(d) is float and type(x) is float
+                    and type(y) is float and type(z) is float and -_INF < w + h + d + x + y + z < _INF):
+                return None
+            self.frame = cf
+        if not args and not kwargs:
+            vals = list(self.defaults)
+            vals[0] = cf
+            return None if self.required else vals
         n = len(args) + 1
         if n > self.n_params:
             return None
@@ -83,15 +91,20 @@ class CallPlan:
             return None
         return vals
 
-    def run(self, vals: list, seed, limits: Limits):
-        """Run the compiled entry on bound arguments; None when the function has no compiled
-        entry under these limits (the caller takes the general path)."""
+    def call(self, cf, args: tuple, kwargs: dict, seed, limits: Limits, trace: Optional[list] = None):
+        """``(result, True)``: the compiled entry run on the bound arguments (``trace``: the
+        interpreter's trace list); ``(None, False)`` when :meth:`bind` declines or the function
+        has no compiled entry under these limits (the caller takes the general path)."""
+        vals = self.bind(cf, args, kwargs)
+        if vals is None:
+            return None, False
         if limits is not self.limits:
             self.limits, self.entry = limits, compiled_entry(self.fn, limits)
         entry = self.entry
         if entry is None:
             return None, False
         rt = CompiledRuntime(limits, seed=seed)
+        rt.trace = trace
         try:
             return entry(rt, *vals), True
         except GUARDED as exc:

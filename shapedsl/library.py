@@ -125,6 +125,18 @@ def copy_out(value, where: str, depth: int = 0):
     raise InvalidOutputError(f"{where} returned a {type(value).__name__}, which cannot leave the sandbox")
 
 
+_OUT_AS_IS = frozenset((int, float, str, bool, type(None), CoordFrame, Part))
+
+
+def _trace_out(name: str, bound: dict, result) -> tuple:
+    """One traced call as it may leave the run (copy_out where a value is not plain)."""
+    if not all(type(v) in _OUT_AS_IS for v in bound.values()):
+        bound = copy_out(bound, f"{name}()")
+    if type(result) is not list or not all(type(p) is Part for p in result):
+        result = copy_out(result, f"{name}()")
+    return name, bound, result
+
+
 def to_frame(cf) -> CoordFrame:
     if type(cf) is CoordFrame and all(type(v) in _NUMBER and -_INF < v < _INF for v in cf.as_tuple()):
         return cf                 # immutable: the caller's frame itself is safe to pass in
@@ -286,6 +298,7 @@ class Library:
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
         self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
+        self._trace_names: dict = {}  # function name -> (frame name, parameter names): sampling.py
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
@@ -342,12 +355,30 @@ class Library:
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             raise ShapeDSLError(f"{name}() runs in the worker process, which cannot trace its calls")
-        call_args = [to_frame(cf)] + list(args) if cf is not None else list(args)
         trace: list = []
-        result = copy_out(self._run(name, call_args, kwargs, seed, limits, trace), f"{name}()")
-        parts = validate_parts(result, f"{name}()", info.span, limits)
-        return parts, calls_from_trace(self, [(n, copy_out(b, f"{n}()"), copy_out(r, f"{n}()"))
-                                              for n, b, r in trace])
+        result, ran = self._run_fast(name, cf, args, kwargs, seed, limits, trace)
+        if not ran:
+            call_args = [to_frame(cf)] + list(args) if cf is not None else list(args)
+            result = self._run(name, call_args, kwargs, seed, limits, trace)
+        if not plain_parts(result, limits.parts):
+            result = validate_parts(copy_out(result, f"{name}()"), f"{name}()", info.span, limits)
+        return result, calls_from_trace(self, [_trace_out(*t) for t in trace])
+
+    def _plan(self, name: str):
+        plan = self._plans.get(name, _NO_PLAN)
+        if plan is _NO_PLAN:
+            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
+        return plan
+
+    def _run_fast(self, name: str, cf, args, kwargs, seed, limits: Limits, trace=None):
+        """``(result, True)`` from the fast lane (:mod:`shapedsl.fastcall`), or ``(None, False)``
+        when this call takes the general path."""
+        plan = self._plans.get(name, _NO_PLAN)
+        if plan is _NO_PLAN:
+            plan = self._plan(name)
+        if plan is None or self.engine != "compiled" or limits.isolate:
+            return None, False
+        return plan.call(cf, args, kwargs, seed, limits, trace)
 
     def batch(self, name: str, frames, paramsets: Optional[list] = None, limits: Optional[Limits] = None,
               backend: str = "auto"):
@@ -392,18 +423,11 @@ class Library:
         """
         if limits is None:
             limits = self.limits
-        plan = self._plans.get(name, _NO_PLAN)
-        if plan is _NO_PLAN:
-            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
-        if plan is not None and self.engine == "compiled" and not limits.isolate:
-            vals = plan.bind(cf, args, kwargs)     # None: something to check or copy the long way
-            if vals is not None:
-                result, ran = plan.run(vals, seed, limits)
-                if ran:
-                    if plain_parts(result, limits.parts):
-                        return result     # a fresh list of immutable parts: nothing to copy
-                    return validate_parts(copy_out(result, f"{name}()"), f"{name}()",
-                                          self.functions[name].span, limits)
+        result, ran = self._run_fast(name, cf, args, kwargs, seed, limits)
+        if ran:
+            if plain_parts(result, limits.parts):
+                return result     # a fresh list of immutable parts: nothing to copy
+            return validate_parts(copy_out(result, f"{name}()"), f"{name}()", self.functions[name].span, limits)
         info = self.functions.get(name)
         if info is None:
             return self.call_raw(name)  # raises the "no function" error

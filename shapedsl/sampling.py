@@ -34,12 +34,20 @@ class SampledProgram:
 
 def calls_from_trace(lib: "Library", trace: list) -> tuple:
     calls = []
+    names = lib._trace_names     # function -> (frame name, parameter names)
     for name, bound, result in trace:
-        info = lib.functions[name]
-        frame_param = info.signature.frame_param
-        frame = bound.get(frame_param.name) if frame_param is not None else None
-        params = {p.name: bound[p.name] for p in info.signature.shape_params if p.name in bound}
-        parts = tuple(p for p in (result if isinstance(result, list) else ()) if isinstance(p, Part))
+        sig = names.get(name)
+        if sig is None:
+            info = lib.functions[name].signature
+            sig = names[name] = (info.frame_param.name if info.frame_param is not None else None,
+                                 tuple(p.name for p in info.shape_params))
+        frame_name, params_names = sig
+        frame = bound.get(frame_name) if frame_name is not None else None
+        params = {n: bound[n] for n in params_names if n in bound}
+        if type(result) is list and all(type(p) is Part for p in result):
+            parts = tuple(result)
+        else:
+            parts = tuple(p for p in (result if isinstance(result, list) else ()) if isinstance(p, Part))
         calls.append(Call(name, frame, params, parts))
     return tuple(calls)
 

@@ -52,3 +52,28 @@ def never(CF) -> List[Part]:
     assert list(lib.sample(5, sampler="never")) == []
     with pytest.raises(shapedsl.UserCodeError):
         next(iter(shapedsl.sampling.sample(lib, 1, sampler="never", skip_errors=False)))
+
+
+def test_compiled_trace_equals_interpreter_trace():
+    # the sampler extends a returned list in place: the record keeps what the call returned
+    lib = shapedsl.compile_library('''
+import random
+from typing import List
+def box(CF: CoordFrame, w: float = 0.5) -> List[Part]:
+    return [make_part("a", w * CF.width, CF.height, CF.depth, CF.x_pos, CF.y_pos, CF.z_pos)]
+def sample_shape(CF) -> List[Part]:
+    parts = box(CF, w=random.uniform(0.1, 0.9))
+    parts += box(CF, w=random.choice([0.2, 0.3]))
+    parts.append(make_part("b", 1, 1, 1, random.randint(0, 3), 0, 0))
+    return parts
+''', filename="t.py")
+    def run(engine):
+        lib.engine = engine
+        try:
+            return [(p.seed, [(c.function, c.frame.as_tuple(), c.params, [x._state() for x in c.parts])
+                              for c in p.calls], [x._state() for x in p.parts]) for p in lib.sample(8, seed=3)]
+        finally:
+            lib.engine = "compiled"
+    compiled, interpreted = run("compiled"), run("interpreter")
+    assert compiled == interpreted
+    assert all(len(calls[0][3]) == 1 for _, calls, _ in compiled)

@@ -1,0 +1,67 @@
+"""Benchmark (not a test): programs/s of each example category's sampler through
+``Library.sample`` (sampled, executed, every library call recorded with its parameters and
+parts), against plain CPython running the same sampler (``random.seed(s)`` then
+``sample_shape(frame)`` on the source exec'd in ``shapedsl.pyref.namespace()``, which records
+nothing), measured in the same process.
+
+    python benchmarks/sample.py [--n 500] [--repeat 5] [--category chair ...]
+
+Before timing, the programs' parts are checked equal to CPython's for the same seeds.  Times
+are process CPU time, best of ``--repeat`` interleaved runs; the first samples (which compile
+each function) are not timed.
+"""
+from __future__ import annotations
+
+import argparse
+import math
+import random
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def main() -> None:
+    import shapedsl
+    from shapedsl import pyref
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--n", type=int, default=500, help="programs per timing run")
+    ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--category", nargs="*")
+    args = ap.parse_args()
+    paths = sorted((ROOT / "examples").glob("*/library.py"))
+    print(f"{'category':10s} {'sample/s':>9s} {'CPython/s':>10s} {'ratio':>6s}  calls/program")
+    for path in paths:
+        if args.category and path.parent.name not in args.category:
+            continue
+        lib = shapedsl.load_library(path)
+        if "sample_shape" not in lib.functions:
+            continue
+        ns = pyref.namespace()
+        exec(compile(lib.source, str(path), "exec"), ns)
+        pcf = ns["CoordFrame"](1.0, 1.0, 1.0, 0.0, 0.0, 0.0)
+
+        def cpython(seed0: int) -> None:
+            for s in range(seed0, seed0 + args.n):
+                random.seed(s)
+                ns["sample_shape"](pcf)
+        for prog in lib.sample(50, seed=10 ** 6):         # warm (compiles) and check
+            random.seed(prog.seed)
+            want = [(p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos) for p in ns["sample_shape"](pcf)]
+            assert [p.as_tuple() for p in prog.parts] == want, f"{path.parent.name} seed {prog.seed} differs"
+        best_s = best_c = math.inf
+        calls = 0
+        for r in range(args.repeat):
+            t = time.process_time()
+            progs = list(lib.sample(args.n, seed=r * args.n))
+            best_s = min(best_s, time.process_time() - t)
+            calls = sum(len(p.calls) for p in progs) / len(progs)
+            t = time.process_time()
+            cpython(r * args.n)
+            best_c = min(best_c, time.process_time() - t)
+        rs, rc = args.n / best_s, args.n / best_c
+        print(f"{path.parent.name:10s} {rs:9.0f} {rc:10.0f} {rs / rc:5.2f}x  {calls:.1f}", flush=True)
+
+
+if __name__ == "__main__":
+    main()
