@@ -23,50 +23,30 @@ function runs on the interpreter instead (``CompiledRuntime.fallbacks`` says why
 """
 from __future__ import annotations
 
-import math
 from contextlib import contextmanager
 
 from shapedsl import builtins as B
 from shapedsl import ir
-from shapedsl.interp import UserFunction, _Raised, bind_args
+from shapedsl import steps as STEPS
+from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
-from shapedsl.values import FIELDS, CoordFrame
+from shapedsl.compiled_calls import _IMMUTABLE, CallEmitter
+from shapedsl.compiled_cost import static_cost
+from shapedsl.values import FIELDS
 
 _ARITH = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*", Op.DIV: "/", Op.FLOORDIV: "//", Op.MOD: "%"}
 _CMP = {Op.EQ: "==", Op.NE: "!=", Op.LT: "<", Op.LE: "<=", Op.GT: ">", Op.GE: ">=", Op.IN: "in",
         Op.NOT_IN: "not in", Op.IS: "is", Op.IS_NOT: "is not"}
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
-_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
-
-
-# built-ins whose impl, called with positional arguments only, is this Python function
-# (then check_int on an int result where ``True``): see shapedsl.builtins
-_DIRECT = {"len": (len, False), "abs": (abs, True), "round": (round, True), "int": (int, True),
-           "float": (float, False), "range": (range, False), "zip": (zip, False), "enumerate": (enumerate, False),
-           **{f"math.{n}": (getattr(math, n), False) for n in B._MATH_FLOAT_FUNCS}}
-
-# random functions whose _rng_method, for positional arguments, is the generator's own method
-# (choice after charging the sequence's length; randint/randrange then check_int)
-_RANDOM_DIRECT = frozenset(f"random.{n}" for n in ("random", "uniform", "randint", "randrange", "choice", "gauss",
-                                                    "normalvariate", "triangular", "betavariate", "expovariate",
-                                                    "lognormvariate"))
 
 
 class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
 
 
-class _Arg:
-    """A placeholder for argument ``i`` while binding a call statically."""
-    __slots__ = ("i",)
-
-    def __init__(self, i: int):
-        self.i = i
-
-
-class FunctionCompiler:
+class FunctionCompiler(CallEmitter):
     """Generates the source of one top-level function; ``ns`` is its namespace."""
 
     def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
@@ -84,6 +64,7 @@ class FunctionCompiler:
         self.known: dict[str, object] = {}   # expression -> its value, for numeric constants
         self.floats: set[str] = set()        # temporaries that can only hold a float
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
+        self.precharged = False              # emitting a segment whose steps are charged (stmts)
 
     # ------------------------------------------------------------ emission
     def emit(self, text: str) -> None:
@@ -135,6 +116,8 @@ class FunctionCompiler:
                   f"{self.k(f'more than {mc} cells allocated in one call')})")
 
     def charge_step(self, n: int = 1) -> None:
+        if self.precharged:            # inside a segment: its total was charged at its start
+            return
         self.emit(f"_n = rt.steps + {n}")
         self.emit("rt.steps = _n")
         self.emit("if _n >= rt.next_check: rt._check_budget()")
@@ -192,13 +175,46 @@ class FunctionCompiler:
 
     # ------------------------------------------------------------ statements
     def stmts(self, body) -> None:
-        for st in body:
-            self.charge_step()
-            self.emit(f"rt.span = {self.k(st.span)}")
-            handler = getattr(self, f"s_{type(st).__name__}", None)
-            if handler is None:
-                raise Unsupported(f"statement {type(st).__name__}")
-            handler(st)
+        i = 0
+        while i < len(body):
+            j, total = i, 0
+            while j < len(body):
+                c = static_cost(body[j], self.static_global)
+                if c is None:
+                    break
+                total += c
+                j += 1
+            if j - i >= 2 and not self.precharged:
+                self.segment(body[i:j], total)
+                i = j
+            else:
+                self.stmt(body[i])
+                i += 1
+
+    def segment(self, run, total: int) -> None:
+        """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
+        charge among them can reach a check, else one by one."""
+        before = set(self.bound)
+        self.emit(f"if rt.steps + {total} < rt.next_check:")
+        with self.block():
+            self.emit(f"rt.steps += {total}")
+            self.precharged = True
+            for st in run:
+                self.stmt(st)
+            self.precharged = False
+        self.bound = before
+        self.emit("else:")
+        with self.block():
+            for st in run:
+                self.stmt(st)
+
+    def stmt(self, st) -> None:
+        self.charge_step()
+        self.emit(f"rt.span = {self.k(st.span)}")
+        handler = getattr(self, f"s_{type(st).__name__}", None)
+        if handler is None:
+            raise Unsupported(f"statement {type(st).__name__}")
+        handler(st)
 
     def s_Assign(self, st):
         v = self.ex(st.value)
@@ -603,180 +619,11 @@ class FunctionCompiler:
         return t
 
     # ------------------------------------------------------------ calls
-    def e_Call(self, node):
-        f = node.func
-        if type(f) is ir.Attribute:
-            fac = self.static_global(f.value)
-            if isinstance(fac, B.Facade):
-                return self.call_builtin(fac.attrs[f.attr], node)
-            return self.call_method(f, node)
-        target = None
-        if type(f) is ir.Name:
-            target = self.static_global(f) if f.scope is Scope.GLOBAL else (
-                B.FUNCTIONS[f.id] if f.scope is Scope.BUILTIN else None)
-        if isinstance(target, B.Builtin):
-            return self.call_builtin(target, node)
-        if isinstance(target, UserFunction) and target.env is None:
-            return self.call_user(target, node)
-        fv = self.ex(f)
-        t = self.tmp()
-        if not node.keywords:      # a nested function called with all its parameters: its entry
-            vals = [self.ex(a) for a in node.args]
-            self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
-                      f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
-            self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")
-            return t
-        args, kwargs = self.arguments(node)
-        self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
-        return t
-
-    def arguments(self, node) -> tuple[str, str]:
-        args = [self.ex(a) for a in node.args]
-        kws = [(self.k(kw.name), self.ex(kw.value)) for kw in node.keywords]
-        return "[" + ", ".join(args) + "]", "{" + ", ".join(f"{k}: {v}" for k, v in kws) + "}"
-
-    def call_method(self, f, node):
-        recv = self.ex(f.value)
-        m, fv, attr = self.tmp(), self.tmp(), self.k(f.attr)
-        is_append = f.attr == "append" and len(node.args) == 1 and not node.keywords
-        list_impl = B.METHODS[list].get(f.attr)
-        if list_impl is not None:
-            self.emit(f"if _type({recv}) is _list: {m} = {self.k(list_impl)}")
-            self.emit(f"else: {m} = _method({recv}, {attr})")
-        else:
-            self.emit(f"{m} = _method({recv}, {attr})")
-        self.emit(f"if {m} is None: {fv} = rt._getattr({recv}, {attr}, {self.k(f.span)})")
-        t = self.tmp()
-        sp = self.k(node.span)
-        if is_append:
-            a = self.ex(node.args[0])
-            self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
-            self.emit(f"    {recv}.append({a})")
-            self.emit("    rt.cells += 1")
-            self.emit(f"    {t} = None")
-            self.emit(f"elif {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, [{a}], {{}}, {sp})")
-            self.emit(f"else: {t} = rt.call_value({fv}, [{a}], {{}}, {sp})")
-            return t
-        args, kwargs = self.arguments(node)
-        self.emit(f"if {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, {args}, {kwargs}, {sp})")
-        self.emit(f"else: {t} = rt.call_value({fv}, {args}, {kwargs}, {sp})")
-        return t
-
-    def call_builtin(self, fn: B.Builtin, node):
-        t = self.tmp()
-        if fn.name in ("Part", "CoordFrame"):
-            return self.call_box(fn, node)
-        direct = _DIRECT.get(fn.name)
-        if direct is not None and not node.keywords and (fn.name != "enumerate" or len(node.args) == 1):
-            pyfn, checked = direct
-            args = [self.ex(a) for a in node.args]
-            self.raising(f"{t} = {self.k(pyfn)}({', '.join(args)})", node.span)
-            if checked:
-                self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
-            return t
-        if fn.name in _RANDOM_DIRECT and not node.keywords and (fn.name != "random.choice" or len(node.args) == 1):
-            return self.call_random(fn, node, t)
-        if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
-            args = [self.ex(a) for a in node.args]         # what _minmax does with 2+ arguments
-            self.charge_step(len(args))
-            for a in args:
-                self.emit(f"if _type({a}) in _CONT: rt.deep_check({a})")
-            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({', '.join(args)})", node.span)
-            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
-            return t
-        args, kwargs = self.arguments(node)
-        self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
-        self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
-        return t
-
-    def call_random(self, fn: B.Builtin, node, t: str) -> str:
-        """``random.<name>(positional args)`` on the run's generator, as ``_rng_method`` does it:
-        no generator (a call without a seed) takes the built-in's own path, which raises."""
-        args = [self.ex(a) for a in node.args]
-        g = self.tmp()
-        self.emit(f"{g} = rt._rng")
-        self.emit(f"if {g} is _UNSEEDED: {g} = rt.rng")
-        self.emit(f"if {g} is None:")
-        with self.block():
-            self.raising(f"{t} = {self.k(fn)}.impl(rt, [{', '.join(args)}], {{}})", node.span)
-        self.emit("else:")
-        with self.block():
-            method = fn.name.split(".")[1]
-            if method == "choice":
-                self.emit(f"_c = _len({args[0]}) if _type({args[0]}) in _SIZED else 1")
-                self.emit("_n = rt.steps + _c")
-                self.emit("rt.steps = _n")
-                self.emit("if _n >= rt.next_check: rt._check_budget()")
-            self.raising(f"{t} = {g}.{method}({', '.join(args)})", node.span)
-            if method in ("randint", "randrange"):
-                self.emit(f"if not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
-        if method == "choice":
-            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
-        return t
-
-    def call_box(self, fn: B.Builtin, node):
-        """Part(...) and CoordFrame(...): the binding is known from the call's shape, so it is
-        done once here with the built-in's own ``_bind_box``."""
-        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
-        t = self.tmp()
-        extra = ("name",) if fn.name == "Part" else ()
-        try:
-            bound = B._bind_box(fn.name, list(range(len(node.args))),
-                                {kw.name: len(node.args) + j for j, kw in enumerate(node.keywords)}, extra)
-        except TypeError as exc:
-            self.emit(f"raise _Raised('TypeError', {self.k(str(exc))}, {self.k(node.span)})")
-            return "None"
-        fields = ", ".join(vals[bound[k]] for k in FIELDS)
-        if fn.name == "Part":
-            name = vals[bound["name"]] if "name" in bound else "None"
-            self.emit("_n = rt.parts + 1")
-            self.emit("rt.parts = _n")
-            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin)")
-        else:
-            self.emit(f"{t} = _new_frame({fields})")
-        return t
-
-    def call_user(self, target: UserFunction, node):
-        """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
-        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
-        n = len(node.args)
-        try:
-            bound = bind_args(target, [_Arg(i) for i in range(n)],
-                              {kw.name: _Arg(n + j) for j, kw in enumerate(node.keywords)}, node.span)
-        except _Raised as exc:
-            self.emit(f"raise _Raised('TypeError', {self.k(exc.message)}, {self.k(node.span)})")
-            return "None"
-        params = target.defn.params
-        n_required = len(params) - len(target.defaults)
-        args = []
-        for i, p in enumerate(params):
-            v = bound[p.name]
-            if isinstance(v, _Arg):
-                args.append(vals[v.i])
-            elif isinstance(v, _IMMUTABLE):
-                args.append(self.k(v))
-            else:                                  # a list or dict default: restored per call
-                args.append(f"{self.k(target)}.defaults[{i - n_required}]")
-        t = self.tmp()
-        shim = _part_shim(target)
-        if shim is not None:       # make_part and its like: the callee's few steps, inline
-            fields, name, span = shim
-            self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
-                      f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
-            self.charge_step(2)    # the call and its return statement, with no span between
-            self.emit(f"rt.span = {self.k(span)}")
-            self.emit("_n = rt.parts + 1")
-            self.emit("rt.parts = _n")
-            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            self.emit(f"{t} = _new_part({', '.join(args[i] for i in fields)}, "
-                      f"{'None' if name is None else args[name]}, rt.origin)")
-            return t
-        self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
-        return t
-
     # ------------------------------------------------------------ comprehensions
-    def e_Comprehension(self, node):
+    def e_Comprehension(self, node, collect: bool = False):
+        """A comprehension in a nested function (its own scope).  ``collect``: a generator
+        expression that a built-in consumes whole at once (``iterate``'s ``_counted``), run
+        eagerly into a list, each item charged as ``_counted`` charges it after it is made."""
         gens = node.generators
         first = self.ex(gens[0].iter)
         it = self.tmp()
@@ -787,7 +634,7 @@ class FunctionCompiler:
         self.emit(f"def {fname}({it}):")
         with self.block():
             out = None
-            if node.kind is not ir.CompKind.GEN:
+            if node.kind is not ir.CompKind.GEN or collect:
                 out = self.tmp()
                 self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
             saved_assigned = self.assigned
@@ -796,7 +643,7 @@ class FunctionCompiler:
                 for name in _target_names(g.target):
                     self.bound.discard(name)
                     self.emit(f"{self.local(name)} = _U")
-            self.comp_level(node, 0, it, out)
+            self.comp_level(node, 0, it, out, collect)
             self.assigned = saved_assigned
             if out:
                 self.emit(f"return {out}")
@@ -807,7 +654,7 @@ class FunctionCompiler:
             self.emit(f"rt.alloc(_check_size({t}, _L))")
         return t
 
-    def comp_level(self, node, level: int, it: str, out) -> None:
+    def comp_level(self, node, level: int, it: str, out, collect: bool = False) -> None:
         gen = node.generators[level]
         if level > 0:
             src = self.ex(gen.iter)
@@ -823,41 +670,21 @@ class FunctionCompiler:
                 for c in gen.ifs:
                     self.emit(f"if not {self.ex(c)}: continue")
                 if level < len(node.generators) - 1:
-                    self.comp_level(node, level + 1, None, out)
+                    self.comp_level(node, level + 1, None, out, collect)
                 elif node.kind is ir.CompKind.DICT:
                     key = self.ex(node.elt)
                     value = self.ex(node.value)
                     self.raising(f"{out}[{key}] = {value}", node.span)
                 elif node.kind is ir.CompKind.LIST:
                     self.emit(f"{out}.append({self.ex(node.elt)})")
+                elif collect:
+                    v = self.ex(node.elt)
+                    self.charge_step(STEPS.ITEM)
+                    self.emit(f"{out}.append({v})")
                 else:
                     self.emit(f"yield {self.ex(node.elt)}")
         self.emit("except _PYE as _e:")
         self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
-
-
-def _part_shim(fn: UserFunction):
-    """For a helper whose body is only ``return Part(p, q, ...)`` of its own parameters (the
-    prelude's make_part): the parameter index of each Part field, of the name (or None) and
-    the return statement's span; None for any other function."""
-    d = fn.defn
-    if fn.is_library or len(d.body) != 1 or type(d.body[0]) is not ir.Return:
-        return None
-    call = d.body[0].value
-    if type(call) is not ir.Call or type(call.func) is not ir.Name or call.func.scope is not Scope.BUILTIN \
-            or call.func.id != "Part":
-        return None
-    index = {p.name: i for i, p in enumerate(d.params)}
-    names = list(call.args) + [kw.value for kw in call.keywords]
-    if not all(type(a) is ir.Name and a.scope is Scope.LOCAL and a.depth == 0 and a.id in index for a in names):
-        return None
-    try:
-        bound = B._bind_box("Part", list(range(len(call.args))),
-                            {kw.name: len(call.args) + j for j, kw in enumerate(call.keywords)}, ("name",))
-    except TypeError:
-        return None
-    fields = tuple(index[names[bound[k]].id] for k in FIELDS)
-    return fields, (index[names[bound["name"]].id] if "name" in bound else None), d.body[0].span
 
 
 def _target_names(t):

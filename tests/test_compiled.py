@@ -165,3 +165,13 @@ def test_generated_code_has_no_user_text():
     assert entry is not None, reason
     assert "import os" not in code and "xx" not in code and "evil" not in code
     assert entry.__globals__["__builtins__"] == {}
+
+
+def test_every_step_limit_fires_at_the_same_statement():
+    # straight-line runs are charged at once when no charge in them can reach a check
+    # (shapedsl.compiled_cost): at every budget the same limit fires at the same statement
+    lib = shapedsl.load_library(ROOT / "examples" / "chair" / "library.py")
+    frame = shapedsl.CoordFrame(*FRAMES[0])
+    for name in ("four_leg_base", "ladder_back", "pedestal_base", "sample_shape"):
+        outcomes = {both(lib, name, frame, limits=shapedsl.Limits(steps=steps))[0] for steps in range(1, 260)}
+        assert outcomes == {"limit", "ok"}, name

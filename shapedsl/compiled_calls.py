@@ -1,0 +1,247 @@
+"""Calls in the compiled reference path: how :class:`shapedsl.compiled.FunctionCompiler` emits
+a call of a built-in, a method, a random function, ``Part``/``CoordFrame``, a top-level user
+function (bound statically with the interpreter's ``bind_args``; ``make_part``-like helpers
+inlined) or any other callable value (the interpreter's ``call_value``).  Every fast path here
+computes what the built-in's ``impl`` computes, in the same order, charging the same steps.
+"""
+from __future__ import annotations
+
+import math
+
+from shapedsl import builtins as B
+from shapedsl import ir
+from shapedsl.interp import UserFunction, _Raised, bind_args
+from shapedsl.ir import Scope
+from shapedsl.values import FIELDS, CoordFrame
+
+_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+
+# built-ins whose impl, called with positional arguments only, is this Python function
+# (then check_int on an int result where ``True``): see shapedsl.builtins
+_DIRECT = {"len": (len, False), "abs": (abs, True), "round": (round, True), "int": (int, True),
+           "float": (float, False), "range": (range, False), "zip": (zip, False), "enumerate": (enumerate, False),
+           **{f"math.{n}": (getattr(math, n), False) for n in B._MATH_FLOAT_FUNCS}}
+
+# random functions whose _rng_method, for positional arguments, is the generator's own method
+# (choice after charging the sequence's length; randint/randrange then check_int)
+_RANDOM_DIRECT = frozenset(f"random.{n}" for n in ("random", "uniform", "randint", "randrange", "choice", "gauss",
+                                                    "normalvariate", "triangular", "betavariate", "expovariate",
+                                                    "lognormvariate"))
+
+
+class _Arg:
+    """A placeholder for argument ``i`` while binding a call statically."""
+    __slots__ = ("i",)
+
+    def __init__(self, i: int):
+        self.i = i
+
+
+class CallEmitter:
+    """The call-emitting half of :class:`shapedsl.compiled.FunctionCompiler` (a mixin)."""
+
+    def e_Call(self, node):
+        f = node.func
+        if type(f) is ir.Attribute:
+            fac = self.static_global(f.value)
+            if isinstance(fac, B.Facade):
+                return self.call_builtin(fac.attrs[f.attr], node)
+            return self.call_method(f, node)
+        target = None
+        if type(f) is ir.Name:
+            target = self.static_global(f) if f.scope is Scope.GLOBAL else (
+                B.FUNCTIONS[f.id] if f.scope is Scope.BUILTIN else None)
+        if isinstance(target, B.Builtin):
+            return self.call_builtin(target, node)
+        if isinstance(target, UserFunction) and target.env is None:
+            return self.call_user(target, node)
+        fv = self.ex(f)
+        t = self.tmp()
+        if not node.keywords:      # a nested function called with all its parameters: its entry
+            vals = [self.ex(a) for a in node.args]
+            self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
+                      f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
+            self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")
+            return t
+        args, kwargs = self.arguments(node)
+        self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
+        return t
+
+    def arguments(self, node) -> tuple[str, str]:
+        args = [self.ex(a) for a in node.args]
+        kws = [(self.k(kw.name), self.ex(kw.value)) for kw in node.keywords]
+        return "[" + ", ".join(args) + "]", "{" + ", ".join(f"{k}: {v}" for k, v in kws) + "}"
+
+    def call_method(self, f, node):
+        recv = self.ex(f.value)
+        m, fv, attr = self.tmp(), self.tmp(), self.k(f.attr)
+        is_append = f.attr == "append" and len(node.args) == 1 and not node.keywords
+        list_impl = B.METHODS[list].get(f.attr)
+        if list_impl is not None:
+            self.emit(f"if _type({recv}) is _list: {m} = {self.k(list_impl)}")
+            self.emit(f"else: {m} = _method({recv}, {attr})")
+        else:
+            self.emit(f"{m} = _method({recv}, {attr})")
+        self.emit(f"if {m} is None: {fv} = rt._getattr({recv}, {attr}, {self.k(f.span)})")
+        t = self.tmp()
+        sp = self.k(node.span)
+        if is_append:
+            a = self.ex(node.args[0])
+            self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
+            self.emit(f"    {recv}.append({a})")
+            self.emit("    rt.cells += 1")
+            self.emit(f"    {t} = None")
+            self.emit(f"elif {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, [{a}], {{}}, {sp})")
+            self.emit(f"else: {t} = rt.call_value({fv}, [{a}], {{}}, {sp})")
+            return t
+        args, kwargs = self.arguments(node)
+        self.emit(f"if {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, {args}, {kwargs}, {sp})")
+        self.emit(f"else: {t} = rt.call_value({fv}, {args}, {kwargs}, {sp})")
+        return t
+
+    def call_builtin(self, fn: B.Builtin, node):
+        t = self.tmp()
+        if fn.name in ("Part", "CoordFrame"):
+            return self.call_box(fn, node)
+        direct = _DIRECT.get(fn.name)
+        if direct is not None and not node.keywords and (fn.name != "enumerate" or len(node.args) == 1):
+            pyfn, checked = direct
+            args = [self.ex(a) for a in node.args]
+            self.raising(f"{t} = {self.k(pyfn)}({', '.join(args)})", node.span)
+            if checked:
+                self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
+            return t
+        if fn.name in _RANDOM_DIRECT and not node.keywords and (fn.name != "random.choice" or len(node.args) == 1):
+            return self.call_random(fn, node, t)
+        if fn.name in ("min", "max") and len(node.args) == 1 and not node.keywords \
+                and type(node.args[0]) is ir.Comprehension and node.args[0].kind is ir.CompKind.GEN:
+            items = self.e_Comprehension(node.args[0], collect=True)    # what _minmax's list() makes
+            self.emit(f"for _v in {items}:")
+            self.emit("    if _type(_v) in _CONT: rt.deep_check(_v)")
+            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({items})", node.span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+            return t
+        if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
+            args = [self.ex(a) for a in node.args]         # what _minmax does with 2+ arguments
+            self.charge_step(len(args))
+            for a in args:
+                self.emit(f"if _type({a}) in _CONT: rt.deep_check({a})")
+            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({', '.join(args)})", node.span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+            return t
+        args, kwargs = self.arguments(node)
+        self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
+        self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def call_random(self, fn: B.Builtin, node, t: str) -> str:
+        """``random.<name>(positional args)`` on the run's generator, as ``_rng_method`` does it:
+        no generator (a call without a seed) takes the built-in's own path, which raises."""
+        args = [self.ex(a) for a in node.args]
+        g = self.tmp()
+        self.emit(f"{g} = rt._rng")
+        self.emit(f"if {g} is _UNSEEDED: {g} = rt.rng")
+        self.emit(f"if {g} is None:")
+        with self.block():
+            self.raising(f"{t} = {self.k(fn)}.impl(rt, [{', '.join(args)}], {{}})", node.span)
+        self.emit("else:")
+        with self.block():
+            method = fn.name.split(".")[1]
+            if method == "choice":
+                self.emit(f"_c = _len({args[0]}) if _type({args[0]}) in _SIZED else 1")
+                self.emit("_n = rt.steps + _c")
+                self.emit("rt.steps = _n")
+                self.emit("if _n >= rt.next_check: rt._check_budget()")
+            self.raising(f"{t} = {g}.{method}({', '.join(args)})", node.span)
+            if method in ("randint", "randrange"):
+                self.emit(f"if not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
+        if method == "choice":
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def call_box(self, fn: B.Builtin, node):
+        """Part(...) and CoordFrame(...): the binding is known from the call's shape, so it is
+        done once here with the built-in's own ``_bind_box``."""
+        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
+        t = self.tmp()
+        extra = ("name",) if fn.name == "Part" else ()
+        try:
+            bound = B._bind_box(fn.name, list(range(len(node.args))),
+                                {kw.name: len(node.args) + j for j, kw in enumerate(node.keywords)}, extra)
+        except TypeError as exc:
+            self.emit(f"raise _Raised('TypeError', {self.k(str(exc))}, {self.k(node.span)})")
+            return "None"
+        fields = ", ".join(vals[bound[k]] for k in FIELDS)
+        if fn.name == "Part":
+            name = vals[bound["name"]] if "name" in bound else "None"
+            self.emit("_n = rt.parts + 1")
+            self.emit("rt.parts = _n")
+            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
+            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin)")
+        else:
+            self.emit(f"{t} = _new_frame({fields})")
+        return t
+
+    def call_user(self, target: UserFunction, node):
+        """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
+        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
+        n = len(node.args)
+        try:
+            bound = bind_args(target, [_Arg(i) for i in range(n)],
+                              {kw.name: _Arg(n + j) for j, kw in enumerate(node.keywords)}, node.span)
+        except _Raised as exc:
+            self.emit(f"raise _Raised('TypeError', {self.k(exc.message)}, {self.k(node.span)})")
+            return "None"
+        params = target.defn.params
+        n_required = len(params) - len(target.defaults)
+        args = []
+        for i, p in enumerate(params):
+            v = bound[p.name]
+            if isinstance(v, _Arg):
+                args.append(vals[v.i])
+            elif isinstance(v, _IMMUTABLE):
+                args.append(self.k(v))
+            else:                                  # a list or dict default: restored per call
+                args.append(f"{self.k(target)}.defaults[{i - n_required}]")
+        t = self.tmp()
+        shim = part_shim(target)
+        if shim is not None:       # make_part and its like: the callee's few steps, inline
+            fields, name, span = shim
+            self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
+                      f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
+            self.charge_step(2)    # the call and its return statement, with no span between
+            self.emit(f"rt.span = {self.k(span)}")
+            self.emit("_n = rt.parts + 1")
+            self.emit("rt.parts = _n")
+            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
+            self.emit(f"{t} = _new_part({', '.join(args[i] for i in fields)}, "
+                      f"{'None' if name is None else args[name]}, rt.origin)")
+            return t
+        self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
+        return t
+
+
+def part_shim(fn: UserFunction):
+    """For a helper whose body is only ``return Part(p, q, ...)`` of its own parameters (the
+    prelude's make_part): the parameter index of each Part field, of the name (or None) and
+    the return statement's span; None for any other function."""
+    d = fn.defn
+    if fn.is_library or len(d.body) != 1 or type(d.body[0]) is not ir.Return:
+        return None
+    call = d.body[0].value
+    if type(call) is not ir.Call or type(call.func) is not ir.Name or call.func.scope is not Scope.BUILTIN \
+            or call.func.id != "Part":
+        return None
+    index = {p.name: i for i, p in enumerate(d.params)}
+    names = list(call.args) + [kw.value for kw in call.keywords]
+    if not all(type(a) is ir.Name and a.scope is Scope.LOCAL and a.depth == 0 and a.id in index for a in names):
+        return None
+    try:
+        bound = B._bind_box("Part", list(range(len(call.args))),
+                            {kw.name: len(call.args) + j for j, kw in enumerate(call.keywords)}, ("name",))
+    except TypeError:
+        return None
+    fields = tuple(index[names[bound[k]].id] for k in FIELDS)
+    return fields, (index[names[bound["name"]].id] if "name" in bound else None), d.body[0].span
+
+

@@ -1,0 +1,124 @@
+"""Static step costs for the compiled path: which statements charge a number of steps known
+before they run, so a run of them can be charged at once.
+
+The interpreter charges every statement (and every call) as it starts, and raises the step
+limit at the first charge that takes the count past ``Limits.steps``, naming the statement then
+running (``rt.span``).  For a straight-line run of statements whose every charge is static (no
+loop, no call that charges by itself, nothing that walks a container, no charge under a
+condition), :class:`shapedsl.compiled.FunctionCompiler` emits the run twice: when the run's
+total still stays below the next check (``rt.next_check``, never past ``Limits.steps + 1``), no
+charge in it can fire, so it adds the total once and runs without per-statement charges;
+otherwise it runs the statement-by-statement version.  A statement that raises ends the run, so
+charging its successors early is never observed.  :func:`static_cost` decides which statements
+qualify and what they cost.
+"""
+from __future__ import annotations
+
+from typing import Optional
+
+from shapedsl import builtins as B
+from shapedsl import ir
+from shapedsl import steps as STEPS
+from shapedsl.compiled_calls import _DIRECT, _RANDOM_DIRECT, part_shim
+from shapedsl.interp import UserFunction
+from shapedsl.ir import Scope
+
+_SIMPLE_STMTS = (ir.Assign, ir.ExprStmt, ir.Pass, ir.Return)
+_LEAVES = (ir.Const, ir.Name)
+
+
+def static_cost(st, static_global) -> Optional[int]:
+    """The steps statement ``st`` charges, when that is known statically (see the module doc);
+    ``static_global(node)`` is the compiler's lookup of a global that cannot change."""
+    kind = type(st)
+    if kind not in _SIMPLE_STMTS:
+        return None
+    cost = STEPS.STATEMENT
+    if kind is ir.Assign:
+        for t in st.targets:
+            if type(t) is ir.Subscript:
+                c = _expr(t.value, static_global, True) if type(t.index) is not ir.Slice else None
+                c2 = _expr(t.index, static_global, True) if c is not None else None
+                if c2 is None:
+                    return None
+                cost += c + c2
+            elif type(t) is not ir.Name:     # unpacking a non-sequence iterates (and charges)
+                return None
+    value = getattr(st, "value", None)
+    if value is not None:
+        c = _expr(value, static_global, True)
+        if c is None:
+            return None
+        cost += c
+    return cost
+
+
+def _expr(node, static_global, unconditional: bool) -> Optional[int]:
+    """Steps an expression charges (None: not static); ``unconditional``: it always runs."""
+    kind = type(node)
+    if kind in _LEAVES:
+        return 0
+    if kind is ir.BinOp:
+        return _sum([node.left, node.right], static_global, unconditional)
+    if kind is ir.UnaryOp:
+        return _expr(node.operand, static_global, unconditional)
+    if kind is ir.Attribute:
+        return _expr(node.value, static_global, unconditional)
+    if kind is ir.Subscript:
+        return None if type(node.index) is ir.Slice else _sum([node.value, node.index], static_global,
+                                                                unconditional)
+    if kind in (ir.ListExpr, ir.TupleExpr):
+        return _sum(node.elts, static_global, unconditional)
+    if kind is ir.DictExpr:
+        if not all(type(k) is ir.Const for k in node.keys):
+            return None                     # a computed key is walked (deep_check charges)
+        return _sum(node.values, static_global, unconditional)
+    if kind is ir.BoolOp:                   # later operands may not run: nothing charged in them
+        return _sum(node.values, static_global, False)
+    if kind is ir.IfExp:
+        return _sum([node.test, node.body, node.orelse], static_global, False)
+    if kind is ir.Call:
+        return _call(node, static_global, unconditional)
+    return None                             # comparisons, f-strings, comprehensions, slices
+
+
+def _sum(nodes, static_global, unconditional: bool) -> Optional[int]:
+    total = 0
+    for n in nodes:
+        c = _expr(n, static_global, unconditional)
+        if c is None or (c and not unconditional):
+            return None
+        total += c
+    return total
+
+
+def _call(node, static_global, unconditional: bool) -> Optional[int]:
+    f = node.func
+    args = list(node.args) + [kw.value for kw in node.keywords]
+    inner = _sum(args, static_global, unconditional)
+    if inner is None:
+        return None
+    if type(f) is ir.Attribute:
+        fac = static_global(f.value)
+        if isinstance(fac, B.Facade):
+            fn = fac.attrs[f.attr]
+            name = getattr(fn, "name", "")
+            if (name in _DIRECT or (name in _RANDOM_DIRECT and name != "random.choice")) and not node.keywords:
+                return inner
+            return None
+        if f.attr == "append" and len(node.args) == 1 and not node.keywords:
+            recv = _expr(f.value, static_global, unconditional)   # list.append never charges
+            return None if recv is None else inner + recv
+        return None
+    if type(f) is not ir.Name:
+        return None
+    if f.scope is Scope.BUILTIN:
+        if f.id in ("Part", "CoordFrame") or (f.id in _DIRECT and not node.keywords):
+            return inner
+        return None
+    target = static_global(f) if f.scope is Scope.GLOBAL else None
+    if isinstance(target, UserFunction) and target.env is None and part_shim(target) is not None:
+        if not unconditional:
+            return None
+        return inner + STEPS.CALL + STEPS.STATEMENT     # the inlined helper's call and return
+    return None
