@@ -2,7 +2,8 @@
 ``Library.sample`` (sampled, executed, every library call recorded with its parameters and
 parts), against plain CPython running the same sampler (``random.seed(s)`` then
 ``sample_shape(frame)`` on the source exec'd in ``shapedsl.pyref.namespace()``, which records
-nothing), measured in the same process.
+nothing), and the reference interpreter (``lib.engine = "interpreter"``), measured in the same
+process.
 
     python benchmarks/sample.py [--n 500] [--repeat 5] [--category chair ...]
 
@@ -30,7 +31,8 @@ def main() -> None:
     ap.add_argument("--category", nargs="*")
     args = ap.parse_args()
     paths = sorted((ROOT / "examples").glob("*/library.py"))
-    print(f"{'category':10s} {'sample/s':>9s} {'CPython/s':>10s} {'ratio':>6s}  calls/program")
+    print(f"{'category':10s} {'sample/s':>9s} {'CPython/s':>10s} {'ratio':>6s} {'interp/s':>9s} {'gain':>6s}"
+          "  calls/program")
     for path in paths:
         if args.category and path.parent.name not in args.category:
             continue
@@ -59,8 +61,15 @@ def main() -> None:
             t = time.process_time()
             cpython(r * args.n)
             best_c = min(best_c, time.process_time() - t)
+        lib.engine = "interpreter"           # the reference path, for comparison
+        t = time.process_time()
+        m = max(20, args.n // 10)
+        list(lib.sample(m, seed=0))
+        ri = m / (time.process_time() - t)
+        lib.engine = "compiled"
         rs, rc = args.n / best_s, args.n / best_c
-        print(f"{path.parent.name:10s} {rs:9.0f} {rc:10.0f} {rs / rc:5.2f}x  {calls:.1f}", flush=True)
+        print(f"{path.parent.name:10s} {rs:9.0f} {rc:10.0f} {rs / rc:5.2f}x {ri:9.0f} {rs / ri:5.1f}x  {calls:.1f}",
+              flush=True)
 
 
 if __name__ == "__main__":

@@ -187,14 +187,29 @@ def compile_batch(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAU
 
 
 class NumbaBackend:
-    """The grid backend of generated numba modules (see ``numba_codegen``)."""
+    """The grid backend of generated numba modules (see ``numba_codegen``).  Executors (and
+    declines) are remembered per library object, so a batch of one call does not generate the
+    module's source again (Library.batch's per-call cost)."""
     name = "numba"
+    _MAX_MEMO = 1024
+
+    def __init__(self):
+        self._memo: dict = {}      # (id(lib), name, kinds, limits, strings) -> (lib, executor or Declined)
 
     def compile(self, lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAULT_LIMITS,
                 strings: tuple[str, ...] = (), worth: Optional[Callable[[], bool]] = None) -> BatchExecutor:
-        try:
-            return compile_batch(lib, name, kinds, limits, strings, worth)
-        except NotWorthCompiling:
-            raise
-        except Unsupported as exc:
-            raise Declined(str(exc)) from None
+        key = (id(lib), name, kinds, limits, strings)
+        hit = self._memo.get(key)
+        if hit is None or hit[0] is not lib:
+            try:
+                outcome = compile_batch(lib, name, kinds, limits, strings, worth)
+            except NotWorthCompiling:
+                raise
+            except Unsupported as exc:
+                outcome = Declined(str(exc))
+            if len(self._memo) >= self._MAX_MEMO:
+                self._memo.clear()
+            hit = self._memo[key] = (lib, outcome)
+        if isinstance(hit[1], Declined):
+            raise Declined(str(hit[1])) from None
+        return hit[1]
