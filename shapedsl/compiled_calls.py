@@ -148,7 +148,7 @@ class CallEmitter:
         with self.block():
             method = fn.name.split(".")[1]
             if method == "choice":
-                self.emit(f"_c = _len({args[0]}) if _type({args[0]}) in _SIZED else 1")
+                self.emit(f"_c = _len({args[0]}) if _hasattr({args[0]}, '__len__') else 1")
                 self.emit("_n = rt.steps + _c")
                 self.emit("rt.steps = _n")
                 self.emit("if _n >= rt.next_check: rt._check_budget()")

@@ -80,7 +80,7 @@ _BASE = {
     "_tuple": tuple, "_NUM": (int, float), "_CONT": (list, tuple, dict), "_ALLOC": (list, tuple, dict, str),
     "_INDEXABLE": (list, tuple, dict, str), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
-    "_CLOSURE": _Closure, "_UNSEEDED": _UNSEEDED, "_SIZED": (list, tuple, str, dict, range),
+    "_CLOSURE": _Closure, "_UNSEEDED": _UNSEEDED, "_hasattr": hasattr,
 }
 
 # (id of the function, limits) -> (function, entry or None, reason); the function is kept alive

@@ -126,13 +126,14 @@ def copy_out(value, where: str, depth: int = 0):
 
 
 _OUT_AS_IS = frozenset((int, float, str, bool, type(None), CoordFrame, Part))
+_PARTS_ONLY = frozenset((Part,))
 
 
 def _trace_out(name: str, bound: dict, result) -> tuple:
     """One traced call as it may leave the run (copy_out where a value is not plain)."""
-    if not all(type(v) in _OUT_AS_IS for v in bound.values()):
+    if not _OUT_AS_IS.issuperset(map(type, bound.values())):
         bound = copy_out(bound, f"{name}()")
-    if type(result) is not list or not all(type(p) is Part for p in result):
+    if type(result) is not list or not _PARTS_ONLY.issuperset(map(type, result)):
         result = copy_out(result, f"{name}()")
     return name, bound, result
 

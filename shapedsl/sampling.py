@@ -15,6 +15,9 @@ if TYPE_CHECKING:  # pragma: no cover
     from shapedsl.library import Library
 
 
+_PARTS_ONLY = frozenset((Part,))
+
+
 @dataclass(frozen=True)
 class Call:
     """One call of a library function made by a sampler or program."""
@@ -44,7 +47,7 @@ def calls_from_trace(lib: "Library", trace: list) -> tuple:
         frame_name, params_names = sig
         frame = bound.get(frame_name) if frame_name is not None else None
         params = {n: bound[n] for n in params_names if n in bound}
-        if type(result) is list and all(type(p) is Part for p in result):
+        if type(result) is list and _PARTS_ONLY.issuperset(map(type, result)):
             parts = tuple(result)
         else:
             parts = tuple(p for p in (result if isinstance(result, list) else ()) if isinstance(p, Part))
