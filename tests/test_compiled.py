@@ -175,3 +175,15 @@ def test_every_step_limit_fires_at_the_same_statement():
     for name in ("four_leg_base", "ladder_back", "pedestal_base", "sample_shape"):
         outcomes = {both(lib, name, frame, limits=shapedsl.Limits(steps=steps))[0] for steps in range(1, 260)}
         assert outcomes == {"limit", "ok"}, name
+
+
+PROGRAMS = sorted((ROOT / "examples").glob("*/programs/*.py"))
+
+
+@pytest.mark.parametrize("path", PROGRAMS, ids=[str(p.relative_to(ROOT)) for p in PROGRAMS])
+def test_example_programs_compiled_equals_interpreter(path: Path):
+    lib = shapedsl.load_program(path).library      # program() calls the category's library
+    assert both(lib, "program", raw=True)[0] == "ok"
+    for steps in (5, 40, 150):
+        both(lib, "program", raw=True, limits=shapedsl.Limits(steps=steps))
+    both(lib, "program", raw=True, limits=shapedsl.Limits(parts=3))
