@@ -424,7 +424,13 @@ class Library:
         """
         if limits is None:
             limits = self.limits
-        result, ran = self._run_fast(name, cf, args, kwargs, seed, limits)
+        plan = self._plans.get(name, _NO_PLAN)     # _run_fast, inlined: this is the hot path
+        if plan is _NO_PLAN:
+            plan = self._plan(name)
+        if plan is not None and self.engine == "compiled" and not limits.isolate:
+            result, ran = plan.call(cf, args, kwargs, seed, limits)
+        else:
+            ran = False
         if ran:
             if plain_parts(result, limits.parts):
                 return result     # a fresh list of immutable parts: nothing to copy
