@@ -27,12 +27,12 @@ from contextlib import contextmanager
 
 from shapedsl import builtins as B
 from shapedsl import ir
-from shapedsl import steps as STEPS
 from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
 from shapedsl.compiled_calls import _IMMUTABLE, CallEmitter
+from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_cost import static_cost
 from shapedsl.values import FIELDS
 
@@ -46,7 +46,7 @@ class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
 
 
-class FunctionCompiler(CallEmitter):
+class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     """Generates the source of one top-level function; ``ns`` is its namespace."""
 
     def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
@@ -619,77 +619,3 @@ class FunctionCompiler(CallEmitter):
         return t
 
     # ------------------------------------------------------------ calls
-    # ------------------------------------------------------------ comprehensions
-    def e_Comprehension(self, node, collect: bool = False):
-        """A comprehension in a nested function (its own scope).  ``collect``: a generator
-        expression that a built-in consumes whole at once (``iterate``'s ``_counted``), run
-        eagerly into a list, each item charged as ``_counted`` charges it after it is made."""
-        gens = node.generators
-        first = self.ex(gens[0].iter)
-        it = self.tmp()
-        self.raising(f"{it} = _iter({first})", gens[0].span)
-        fname = self.tmp()
-        saved_bound, saved_loops = set(self.bound), self.loops
-        self.loops = []
-        self.emit(f"def {fname}({it}):")
-        with self.block():
-            out = None
-            if node.kind is not ir.CompKind.GEN or collect:
-                out = self.tmp()
-                self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
-            saved_assigned = self.assigned
-            self.assigned = set()
-            for g in gens:
-                for name in _target_names(g.target):
-                    self.bound.discard(name)
-                    self.emit(f"{self.local(name)} = _U")
-            self.comp_level(node, 0, it, out, collect)
-            self.assigned = saved_assigned
-            if out:
-                self.emit(f"return {out}")
-        self.bound, self.loops = saved_bound, saved_loops
-        t = self.tmp()
-        self.emit(f"{t} = {fname}({it})")
-        if node.kind is not ir.CompKind.GEN:
-            self.emit(f"rt.alloc(_check_size({t}, _L))")
-        return t
-
-    def comp_level(self, node, level: int, it: str, out, collect: bool = False) -> None:
-        gen = node.generators[level]
-        if level > 0:
-            src = self.ex(gen.iter)
-            it = self.tmp()
-            self.raising(f"{it} = _iter({src})", gen.span)
-        item = self.tmp()
-        self.emit("try:")
-        with self.block():
-            self.emit(f"for {item} in {it}:")
-            with self.block():
-                self.charge_step()
-                self.assign(gen.target, item)
-                for c in gen.ifs:
-                    self.emit(f"if not {self.ex(c)}: continue")
-                if level < len(node.generators) - 1:
-                    self.comp_level(node, level + 1, None, out, collect)
-                elif node.kind is ir.CompKind.DICT:
-                    key = self.ex(node.elt)
-                    value = self.ex(node.value)
-                    self.raising(f"{out}[{key}] = {value}", node.span)
-                elif node.kind is ir.CompKind.LIST:
-                    self.emit(f"{out}.append({self.ex(node.elt)})")
-                elif collect:
-                    v = self.ex(node.elt)
-                    self.charge_step(STEPS.ITEM)
-                    self.emit(f"{out}.append({v})")
-                else:
-                    self.emit(f"yield {self.ex(node.elt)}")
-        self.emit("except _PYE as _e:")
-        self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
-
-
-def _target_names(t):
-    if type(t) is ir.Name:
-        return [t.id]
-    if type(t) is ir.TupleTarget:
-        return [n for e in t.elts for n in _target_names(e)]
-    return []

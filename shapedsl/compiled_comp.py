@@ -1,0 +1,87 @@
+"""Comprehensions in the compiled reference path: how :class:`shapedsl.compiled.FunctionCompiler`
+emits a list, dict or generator comprehension as a nested Python function (its own scope, as in
+CPython and the interpreter), each item charged a loop turn; a generator expression a built-in
+consumes whole at once can be collected eagerly with ``iterate``'s per-item charge.
+"""
+from __future__ import annotations
+
+from shapedsl import ir
+from shapedsl import steps as STEPS
+
+
+class ComprehensionEmitter:
+    """The comprehension-emitting part of :class:`shapedsl.compiled.FunctionCompiler` (a mixin)."""
+
+    def e_Comprehension(self, node, collect: bool = False):
+        """A comprehension in a nested function (its own scope).  ``collect``: a generator
+        expression that a built-in consumes whole at once (``iterate``'s ``_counted``), run
+        eagerly into a list, each item charged as ``_counted`` charges it after it is made."""
+        gens = node.generators
+        first = self.ex(gens[0].iter)
+        it = self.tmp()
+        self.raising(f"{it} = _iter({first})", gens[0].span)
+        fname = self.tmp()
+        saved_bound, saved_loops = set(self.bound), self.loops
+        self.loops = []
+        self.emit(f"def {fname}({it}):")
+        with self.block():
+            out = None
+            if node.kind is not ir.CompKind.GEN or collect:
+                out = self.tmp()
+                self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
+            saved_assigned = self.assigned
+            self.assigned = set()
+            for g in gens:
+                for name in _target_names(g.target):
+                    self.bound.discard(name)
+                    self.emit(f"{self.local(name)} = _U")
+            self.comp_level(node, 0, it, out, collect)
+            self.assigned = saved_assigned
+            if out:
+                self.emit(f"return {out}")
+        self.bound, self.loops = saved_bound, saved_loops
+        t = self.tmp()
+        self.emit(f"{t} = {fname}({it})")
+        if node.kind is not ir.CompKind.GEN:
+            self.emit(f"rt.alloc(_check_size({t}, _L))")
+        return t
+
+    def comp_level(self, node, level: int, it: str, out, collect: bool = False) -> None:
+        gen = node.generators[level]
+        if level > 0:
+            src = self.ex(gen.iter)
+            it = self.tmp()
+            self.raising(f"{it} = _iter({src})", gen.span)
+        item = self.tmp()
+        self.emit("try:")
+        with self.block():
+            self.emit(f"for {item} in {it}:")
+            with self.block():
+                self.charge_step()
+                self.assign(gen.target, item)
+                for c in gen.ifs:
+                    self.emit(f"if not {self.ex(c)}: continue")
+                if level < len(node.generators) - 1:
+                    self.comp_level(node, level + 1, None, out, collect)
+                elif node.kind is ir.CompKind.DICT:
+                    key = self.ex(node.elt)
+                    value = self.ex(node.value)
+                    self.raising(f"{out}[{key}] = {value}", node.span)
+                elif node.kind is ir.CompKind.LIST:
+                    self.emit(f"{out}.append({self.ex(node.elt)})")
+                elif collect:
+                    v = self.ex(node.elt)
+                    self.charge_step(STEPS.ITEM)
+                    self.emit(f"{out}.append({v})")
+                else:
+                    self.emit(f"yield {self.ex(node.elt)}")
+        self.emit("except _PYE as _e:")
+        self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
+
+
+def _target_names(t):
+    if type(t) is ir.Name:
+        return [t.id]
+    if type(t) is ir.TupleTarget:
+        return [n for e in t.elts for n in _target_names(e)]
+    return []
