@@ -25,6 +25,7 @@ from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, 
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
 from shapedsl.compiled_rt import CompiledRuntime
+from shapedsl.fastcall import make_plan, plain_parts
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
@@ -34,6 +35,7 @@ from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
 NO_DEFAULT = object()
+_NO_PLAN = object()
 
 
 @dataclass(frozen=True)
@@ -123,6 +125,19 @@ def copy_out(value, where: str, depth: int = 0):
     raise InvalidOutputError(f"{where} returned a {type(value).__name__}, which cannot leave the sandbox")
 
 
+_OUT_AS_IS = frozenset((int, float, str, bool, type(None), CoordFrame, Part))
+_PARTS_ONLY = frozenset((Part,))
+
+
+def _trace_out(name: str, bound: dict, result) -> tuple:
+    """One traced call as it may leave the run (copy_out where a value is not plain)."""
+    if not _OUT_AS_IS.issuperset(map(type, bound.values())):
+        bound = copy_out(bound, f"{name}()")
+    if type(result) is not list or not _PARTS_ONLY.issuperset(map(type, result)):
+        result = copy_out(result, f"{name}()")
+    return name, bound, result
+
+
 def to_frame(cf) -> CoordFrame:
     if type(cf) is CoordFrame and all(type(v) in _NUMBER and -_INF < v < _INF for v in cf.as_tuple()):
         return cf                 # immutable: the caller's frame itself is safe to pass in
@@ -143,18 +158,6 @@ def to_frame(cf) -> CoordFrame:
 _INF = math.inf
 
 
-def _plain_part(p) -> bool:
-    """A Part whose sizes are finite and > 0, positions finite, name None or a str."""
-    if type(p) is not Part:
-        return False
-    w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
-    n = p.name
-    return (type(w) in _NUMBER and type(h) in _NUMBER and type(d) in _NUMBER and type(x) in _NUMBER
-            and type(y) in _NUMBER and type(z) in _NUMBER and 0 < w < _INF and 0 < h < _INF
-            and 0 < d < _INF and -_INF < x < _INF and -_INF < y < _INF and -_INF < z < _INF
-            and (n is None or type(n) is str))
-
-
 _NUMBER = (int, float)
 
 
@@ -165,7 +168,7 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     if len(result) > limits.parts:
         from shapedsl.diagnostics import ResourceLimitError
         raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
-    if all(_plain_part(p) for p in result):     # the common case, checked in one pass
+    if plain_parts(result, limits.parts):     # the common case, checked in one pass
         return list(result)
     for i, p in enumerate(result):
         if not isinstance(p, Part):
@@ -295,6 +298,8 @@ class Library:
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
+        self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
+        self._trace_names: dict = {}  # function name -> (frame name, parameter names): sampling.py
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
@@ -351,12 +356,39 @@ class Library:
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             raise ShapeDSLError(f"{name}() runs in the worker process, which cannot trace its calls")
-        call_args = [to_frame(cf)] + list(args) if cf is not None else list(args)
         trace: list = []
-        result = copy_out(self._run(name, call_args, kwargs, seed, limits, trace), f"{name}()")
-        parts = validate_parts(result, f"{name}()", info.span, limits)
-        return parts, calls_from_trace(self, [(n, copy_out(b, f"{n}()"), copy_out(r, f"{n}()"))
-                                              for n, b, r in trace])
+        result, ran = self._run_fast(name, cf, args, kwargs, seed, limits, trace)
+        if not ran:
+            call_args = [to_frame(cf)] + list(args) if cf is not None else list(args)
+            result = self._run(name, call_args, kwargs, seed, limits, trace)
+        if not plain_parts(result, limits.parts):
+            result = validate_parts(copy_out(result, f"{name}()"), f"{name}()", info.span, limits)
+        return result, calls_from_trace(self, [_trace_out(*t) for t in trace])
+
+    def _plan(self, name: str):
+        plan = self._plans.get(name, _NO_PLAN)
+        if plan is _NO_PLAN:
+            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
+        return plan
+
+    def _run_fast(self, name: str, cf, args, kwargs, seed, limits: Limits, trace=None):
+        """``(result, True)`` from the fast lane (:mod:`shapedsl.fastcall`), or ``(None, False)``
+        when this call takes the general path."""
+        plan = self._plans.get(name, _NO_PLAN)
+        if plan is _NO_PLAN:
+            plan = self._plan(name)
+        if plan is None or self.engine != "compiled" or limits.isolate:
+            return None, False
+        return plan.call(cf, args, kwargs, seed, limits, trace)
+
+    def batch(self, name: str, frames, paramsets: Optional[list] = None, limits: Optional[Limits] = None,
+              backend: str = "auto"):
+        """Run library function ``name`` on every frame (an (n, 6) array: width, height, depth,
+        x, y, z) with every parameter set (dicts; missing parameters take their defaults):
+        a :class:`shapedsl.batch.Batch` of NumPy arrays (parts, offsets, ok) in frame-major
+        order, equal to calling :meth:`call` on each, on the best available backend."""
+        from shapedsl.batch import run_batch
+        return run_batch(self, name, frames, paramsets, limits, backend)
 
     def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None):
         """Yield ``n`` executed programs of ``sampler`` (:class:`shapedsl.sampling.SampledProgram`):
@@ -390,6 +422,19 @@ class Library:
         ``seed`` seeds this call's own ``random`` generator: ``random`` then behaves exactly as
         after ``random.seed(seed)`` in CPython.  Host ``random`` state is never touched.
         """
+        if limits is None:
+            limits = self.limits
+        plan = self._plans.get(name, _NO_PLAN)     # _run_fast, inlined: this is the hot path
+        if plan is _NO_PLAN:
+            plan = self._plan(name)
+        if plan is not None and self.engine == "compiled" and not limits.isolate:
+            result, ran = plan.call(cf, args, kwargs, seed, limits)
+        else:
+            ran = False
+        if ran:
+            if plain_parts(result, limits.parts):
+                return result     # a fresh list of immutable parts: nothing to copy
+            return validate_parts(copy_out(result, f"{name}()"), f"{name}()", self.functions[name].span, limits)
         info = self.functions.get(name)
         if info is None:
             return self.call_raw(name)  # raises the "no function" error
@@ -399,12 +444,11 @@ class Library:
         if info.kind == "library":        # the typed signature, before any library code runs
             from shapedsl.arguments import check_arguments
             check_arguments(info, call_args[1:], kwargs)
-        limits = limits or self.limits
         if name in self.python or limits.isolate:
             result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)
         else:
             result = self._run(name, call_args, kwargs, seed, limits, None)
-            if type(result) is list and len(result) <= limits.parts and all(_plain_part(p) for p in result):
+            if plain_parts(result, limits.parts):
                 return list(result)       # parts are immutable: nothing to copy, nothing else to check
             result = copy_out(result, f"{name}()")
         return validate_parts(result, f"{name}()", info.span, limits)
