@@ -144,7 +144,9 @@ def test_nested_functions_and_unknown_nodes():
     lib = shapedsl.compile_library(src)
     assert fallback_reason(lib.state.globals["f"], lib.limits) is None
     assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0))[0] == "ok"
-    assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None)[0] == "raise"
+    # Library.call refuses k=None at the boundary (issue 10 §6); call_raw lets the code raise
+    assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None)[0] == "ArgumentError"
+    assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None, raw=True)[0] == "raise"
     # a node kind the generator does not know: that function runs on the interpreter
     from dataclasses import dataclass
     from shapedsl import compiled_rt, ir
