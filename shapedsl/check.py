@@ -152,8 +152,11 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
     for name, info in lib.functions.items():
         fr = FunctionReport(name, info.kind, info.tier)
         report.functions.append(fr)
-        if info.kind == "library":
+        if info.kind in ("library", "rejected"):
             report.diagnostics.extend(_doc_checks(info, lib.source))
+        if info.rejected:
+            fr.skipped = "not run: it breaks the library interface contract"
+            continue
         if name in broken:
             fr.skipped = "not run: it (or a function it calls) has errors"
             continue
@@ -164,7 +167,8 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
                 fr.kind = "interface"
                 continue
             report.diagnostics.extend(_Prober(lib, info, fr, probes, seed).run())
-    if not report.errors and not any(f.kind in ("library", "interface", "sampler", "program") for f in report.functions):
+    if not report.errors and not any(f.kind in ("library", "interface", "sampler", "program", "rejected")
+                                     for f in report.functions):
         # a file given to check is meant to be a library (or a program): one with nothing to
         # check is an error, unless it already has errors (which may be why nothing is there)
         report.diagnostics.append(error(
@@ -236,8 +240,6 @@ def _doc_checks(info: FunctionInfo, source: str = "") -> list[Diagnostic]:
                                  f"default {p.default!r} of '{p.name}' is not one of its options {list(pdoc.options)}"))
         if not p.has_default:
             out.append(warning("SD306", p_span(info, p), f"parameter '{p.name}' has no default value"))
-        if p.type is T.ANY:
-            out.append(warning("SD306", p_span(info, p), f"parameter '{p.name}' has no float/int/bool/str annotation"))
     for dname, pdoc in doc.params.items():
         if dname not in names and dname not in ("CF", "G_CF"):
             out.append(warning("SD406", _line_span(source, sp.file, pdoc.line),

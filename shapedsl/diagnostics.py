@@ -69,6 +69,7 @@ CODES: dict[str, str] = {
     "SD209": "limit on parameters or literals",
     "SD210": "outside the subset: runs in the RestrictedPython tier",
     "SD211": "refused by RestrictedPython",
+    "SD212": "copied default op differs from the documented one",
     # SD3xx names and types
     "SD301": "undefined name",
     "SD302": "wrong number of arguments",
@@ -99,6 +100,17 @@ CODES: dict[str, str] = {
     "SD601": "library not found",
     "SD602": "imported name not in library",
     "SD603": "no program() function",
+    # SD7xx the library interface contract (shapedsl.contract): rejects that function only
+    "SD701": "library function does not return a list",
+    "SD702": "library function returns a mixed or nested list",
+    "SD703": "library function returns None on some path",
+    "SD704": "library function does not take the frame first",
+    "SD705": "library parameter not float, int, bool or str",
+    "SD706": "make_part argument of the wrong type or unknown keyword",
+    "SD707": "library function returns a function or module",
+    "SD708": "literal part size not a finite number > 0",
+    "SD709": "call of a name bound to a value",
+    "SD710": "module-level list or dict mutated (state restored after each call)",
 }
 
 

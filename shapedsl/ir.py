@@ -318,6 +318,11 @@ class Module:
     # ^ (module, names or ("*",), span): `from library import ...` in program files
 
 
+def is_stub(fn: FunctionDef) -> bool:
+    """An interface declaration: the body is only `...` or `pass`."""
+    return all(isinstance(st, Pass) for st in fn.body)
+
+
 def walk(node):
     """Every IR node below (and including) ``node``, depth-first, iteratively."""
     stack = [node]

@@ -20,12 +20,13 @@ from typing import Any, Optional
 import dataclasses
 
 from shapedsl import builtins as B
-from shapedsl import ir, tiers
+from shapedsl import contract, ir, tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
 from shapedsl.compiled_rt import CompiledRuntime
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
+from shapedsl.infer import infer_module
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
@@ -75,18 +76,19 @@ class Signature:
 @dataclass(frozen=True)
 class FunctionInfo:
     name: str
-    kind: str                      # "library" | "sampler" | "helper" | "program"
+    kind: str                      # "library" | "sampler" | "helper" | "program" | "rejected"
     signature: Signature
     doc: Optional[DocString]
     span: Span
     defn: ir.FunctionDef
     valid_options_ir: Optional[tuple] = None   # lowered Valid-options expressions
     tier: str = "subset"
+    rejected: tuple = ()           # for kind "rejected": the contract errors (shapedsl.contract)
 
     @property
     def is_stub(self) -> bool:
         """An interface declaration: the body is only `...` or `pass`."""
-        return all(isinstance(st, ir.Pass) for st in self.defn.body)
+        return ir.is_stub(self.defn)
 
 
 def copy_in(value):
@@ -183,6 +185,25 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
             if v <= 0:
                 raise InvalidOutputError(f"{where}: {label} has {k} = {v!r} (sizes must be > 0)", span)
     return list(result)
+
+
+def parts_to_wire(parts: list[Part]) -> list[list]:
+    """Validated parts as rows for the worker's JSON channel: the six fields keep their type
+    (JSON keeps 1 and 1.0 apart), then name and origin."""
+    return [list(p._state()) for p in parts]
+
+
+def parts_from_wire(rows, function: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
+    """The worker's rows back as Parts, checked as an in-process call's result is
+    (:func:`validate_parts`): a worker call and an in-process call return the same parts."""
+    if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == 8 for r in rows):
+        raise ShapeDSLError("the worker sent a malformed part")
+    parts = []
+    for r in rows:
+        if not (all(type(v) in _NUMBER for v in r[:6]) and all(v is None or isinstance(v, str) for v in r[6:])):
+            raise ShapeDSLError("the worker sent a malformed part")
+        parts.append(Part(*r[:6], name=r[6], origin=r[7]))
+    return validate_parts(parts, f"{function}()", span, limits)
 
 
 # ----------------------------------------------------------------- building modules
@@ -298,12 +319,19 @@ class Library:
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
+        self.types = infer_module(self.module)   # one type inference pass (shapedsl.infer)
         extra: list[Diagnostic] = []
         for name, defn in self.module.functions.items():
             fn = self.state.globals[name]
             info = _function_info(defn, fn, self.module, extra)
             if name in self.python:
                 info = dataclasses.replace(info, tier=tiers.PYTHON)
+            else:                              # the interface contract, on the typed IR
+                found = contract.function_diagnostics(defn, self.types)
+                rejected = tuple(d for d in found if d.code in contract.REJECTING_CODES)
+                if rejected:
+                    info = dataclasses.replace(info, kind="rejected", rejected=rejected)
+                extra += found
             self.functions[name] = info
         self.diagnostics += tuple(extra)
 
@@ -319,6 +347,8 @@ class Library:
         if name not in self.functions:
             raise ShapeDSLError(f"{self.filename} has no function '{name}'"
                                 + (f" (it has: {', '.join(self.functions)})" if self.functions else ""))
+        if self.functions[name].rejected:
+            raise CompileError.from_diagnostics(list(self.functions[name].rejected))
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             from shapedsl.sandbox import client
@@ -391,8 +421,8 @@ class Library:
         after ``random.seed(seed)`` in CPython.  Host ``random`` state is never touched.
         """
         info = self.functions.get(name)
-        if info is None:
-            return self.call_raw(name)  # raises the "no function" error
+        if info is None or info.rejected:
+            return self.call_raw(name)  # raises the "no function" or the contract error
         call_args = list(args)
         if cf is not None:
             call_args.insert(0, to_frame(cf))

@@ -19,6 +19,7 @@ from shapedsl.ir import Scope, T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower_expr import (_ANNOTATION_TYPES, _UNSUPPORTED, PREAMBLE_NAMES, ExprLowerer, _Fatal, _Scope,
                                  _no_commas, _target_names, span_of)
+from shapedsl import preamble
 from shapedsl.ops import BINARY_SYMBOLS
 from shapedsl.parse import normalize_name
 from shapedsl.strings import decode_plain, split_prefix
@@ -29,12 +30,15 @@ __all__ = ["Lowerer", "lower_module", "span_of", "_Fatal", "_Scope", "blocks_loa
 # CPython raises the first three only when the line runs (NameError, TypeError; the interpreter
 # raises them at the same point), and a doc-string never changes what the code does.
 CHECK_ONLY_CODES = frozenset({"SD301", "SD302", "SD303", "SD401", "SD402", "SD403", "SD404", "SD405", "SD406"})
+# Errors that reject one library function (the interface contract, shapedsl.contract): the
+# function is not callable as a library function; the rest of the file loads, runs, validates.
+FUNCTION_CODES = frozenset({"SD701", "SD702", "SD703", "SD704", "SD705", "SD706", "SD707", "SD708", "SD709"})
 LIBRARY_RETURNS = frozenset({"List[Part]", "list[Part]", "list", "List", "typing.List[Part]"})
 
 
 def blocks_loading(d: Diagnostic) -> bool:
     """Whether a diagnostic stops ``load_library``/``run``/``validate`` (not only ``check``)."""
-    return d.is_error and d.code not in CHECK_ONLY_CODES
+    return d.is_error and d.code not in CHECK_ONLY_CODES and d.code not in FUNCTION_CODES
 
 
 def function_kind(name: str, params: tuple, returns: Optional[str], doc: Optional[str], top_level: bool) -> str:
@@ -95,8 +99,7 @@ class Lowerer(ExprLowerer):
                 elif kind == "funcdef":
                     name = self.name_of(st.children[0])
                     if name in ("make_part", "group_parts") and not self.prelude:
-                        self.warn("SD207", st.children[0], f"re-declared default op '{name}' ignored; the built-in one is used")
-                        self._scan_unrun(st)
+                        self._copied_preamble(st, name, f"re-declared default op '{name}' ignored; the built-in one is used")
                         continue
                     if name in functions:
                         self.warn("SD305", st.children[0], f"function '{name}' is defined again; the later definition wins")
@@ -104,8 +107,7 @@ class Lowerer(ExprLowerer):
                 elif kind == "classdef":
                     cname = str(st.children[0])
                     if cname in PREAMBLE_NAMES:
-                        self.warn("SD207", st.children[0], f"copied preamble 'class {cname}' ignored; the built-in one is used")
-                        self._scan_unrun(st)
+                        self._copied_preamble(st, cname, f"copied preamble 'class {cname}' ignored; the built-in one is used")
                     else:
                         raise self.unsupported(st, "class definition", "write helper functions instead of classes")
                 elif kind in ("assign", "annassign") and not self._calls_user(st):
@@ -124,6 +126,24 @@ class Lowerer(ExprLowerer):
         self._check_recursion()
         return ir.Module(self.filename, self.source, functions, tuple(constants),
                          tuple(self.imports), tuple(lib_imports))
+
+    def _copied_preamble(self, st, name: str, skipped: str) -> None:
+        """A copy of a default op is skipped (SD207) only if it is the documented one; one that
+        differs would make CPython's result differ from the built-in's: an error (SD212)."""
+        self._scan_unrun(st)
+        lines = self.source.split("\n")[st.meta.line - 1: st.meta.end_line]
+        while len(lines) > 1 and not lines[-1][:1].isspace():     # the next statement's first line
+            lines.pop()
+        diff = preamble.difference(name, "\n".join(lines))
+        if diff is None:
+            self.warn("SD207", st.children[0], skipped)
+            return
+        got, want = diff
+        self.diags.append(error(
+            "SD212", self.span(st.children[0]),
+            f"copied '{name}' is not the documented default op: it has `{got or '(nothing)'}` where the "
+            f"documented one has `{want or '(nothing)'}`",
+            "delete the copy (the default ops are always in scope) or copy it exactly (docs/language.md)"))
 
     _UNRUN_DUNDERS = frozenset({"__init__", "__repr__", "__str__", "__eq__", "__name__", "__main__"})
 

@@ -13,6 +13,7 @@ import functools
 import keyword
 import os
 import unicodedata
+from typing import Iterator
 
 from lark import Lark, Token, Tree
 from lark.exceptions import LarkError, UnexpectedCharacters, UnexpectedEOF, UnexpectedInput, UnexpectedToken
@@ -37,6 +38,7 @@ class _Scan:
         self.tab_error: int | None = None                   # line of inconsistent tabs/spaces
         self.indent_levels = 0
         self.deep_indent_line: int | None = None
+        self.first_indented: int | None = None             # the first statement is indented
         self._run(text)
 
     def _run(self, text: str, limit: int = 10 ** 9) -> None:
@@ -44,6 +46,7 @@ class _Scan:
         indents = [(0, 0)]
         line, col, i, n = 1, 1, 0, len(text)
         at_line_start, continued = True, False
+        line_no_statement_yet = True
         while i < n:
             ch = text[i]
             if at_line_start:
@@ -53,10 +56,13 @@ class _Scan:
                     j += 1
                 blank = j >= n or text[j] in "#\n"
                 if not stack and not continued and not blank:
-                    ws = text[i:j]
-                    c8 = len(ws.replace("\f", "").expandtabs(8))
-                    c1 = len(ws.replace("\f", ""))
+                    ws = text[i:j].rsplit("\f", 1)[-1]     # a form feed resets the column (CPython)
+                    c8 = len(ws.expandtabs(8))
+                    c1 = len(ws)
                     top8, top1 = indents[-1]
+                    if c8 > 0 and line_no_statement_yet and self.first_indented is None:
+                        self.first_indented = line      # CPython: unexpected indent
+                    line_no_statement_yet = False
                     if c8 > top8:
                         if c1 <= top1 and self.tab_error is None:
                             self.tab_error = line
@@ -177,7 +183,31 @@ def read_source(data: bytes | str, filename: str, limits: Limits = DEFAULT_LIMIT
         fail("SD005", scan.deep_indent_line, 1, "too many levels of indentation (more than 100)")
     if scan.tab_error is not None:
         fail("SD103", scan.tab_error, 1, "inconsistent use of tabs and spaces in indentation")
+    if scan.first_indented is not None:
+        fail("SD103", scan.first_indented, 1, "unexpected indentation", "the first statement starts at column 1")
     return text
+
+
+class _Indenter(PythonIndenter):
+    """Indentation measured as CPython's tokenizer does: a tab advances to the next multiple of
+    8, and a form feed resets the column to 0 (lark's own indenter counts a tab as 8 and
+    ignores form feeds, which puts some lines in a different block than CPython)."""
+
+    def handle_NL(self, token: Token) -> Iterator[Token]:
+        if self.paren_level > 0:
+            return
+        yield token
+        indent_str = token.rsplit("\n", 1)[1]
+        indent = len(indent_str.rsplit("\f", 1)[-1].expandtabs(self.tab_len))
+        if indent > self.indent_level[-1]:
+            self.indent_level.append(indent)
+            yield Token.new_borrow_pos(self.INDENT_type, indent_str, token)
+        else:
+            while indent < self.indent_level[-1]:
+                self.indent_level.pop()
+                yield Token.new_borrow_pos(self.DEDENT_type, indent_str, token)
+            if indent != self.indent_level[-1]:
+                raise DedentError(f"Unexpected dedent to column {indent}. Expected dedent to {self.indent_level[-1]}")
 
 
 @functools.lru_cache(maxsize=1)
@@ -185,7 +215,7 @@ def _parser() -> Lark:
     # the parse table is cached in a temporary file, except where no file may be written
     # (the sandbox worker runs with RLIMIT_FSIZE = 0)
     cache = os.environ.get("SHAPEDSL_NO_FILE_CACHE") != "1"
-    return Lark(grammar_source(), parser="lalr", postlex=PythonIndenter(),
+    return Lark(grammar_source(), parser="lalr", postlex=_Indenter(),
                 start=["file_input", "eval_input"], propagate_positions=True,
                 maybe_placeholders=True, cache=cache)
 

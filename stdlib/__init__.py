@@ -4,3 +4,8 @@ from importlib import resources
 
 def prelude_source() -> str:
     return resources.files(__name__).joinpath("prelude.py").read_text(encoding="utf-8")
+
+
+def preamble_source() -> str:
+    """The documented default-ops preamble (the classes LLMs copy; see preamble.py)."""
+    return resources.files(__name__).joinpath("preamble.py").read_text(encoding="utf-8")

@@ -129,8 +129,8 @@ def test_compile_library_filename_is_used_in_diagnostics():
 
 
 def test_compile_library_keeps_warnings(lib):
-    lib2 = compile_library("class Part:\n    pass\n\n\ndef f() -> int:\n    return 1\n", filename="w.py")
-    assert [d.code for d in lib2.diagnostics] == ["SD207"]
+    lib2 = compile_library("def f() -> int:\n    return 1\n\n\nprint(f())\n", filename="w.py")
+    assert [d.code for d in lib2.diagnostics] == ["SD208"]
     assert lib.diagnostics == ()
 
 
@@ -382,7 +382,21 @@ def test_invalid_output_errors():
            "def mixed(CF: CoordFrame) -> List[Part]:\n    return [Part(1, 1, 1, 0, 0, 0), 3]\n\n\n"
            "def strsize(CF: CoordFrame) -> List[Part]:\n    return [Part('1', 1, 1, 0, 0, 0)]\n")
     lib = compile_library(src, "o.py")
-    for name in ("nan", "zero", "notlist", "mixed", "strsize"):
+    # what the type inference sees is rejected at load time (issue 10 §4) ...
+    for name, code in (("nan", "SD708"), ("zero", "SD708"), ("notlist", "SD701"), ("mixed", "SD702"),
+                       ("strsize", "SD706")):
+        assert lib.functions[name].kind == "rejected" and lib.functions[name].rejected[0].code == code
+        with pytest.raises(CompileError, match=code):
+            lib.call(name, CF)
+    # ... and what only a run shows is an InvalidOutputError
+    src = ("from typing import List\nimport math\n\n\n"
+           "def nan(CF: CoordFrame) -> List[Part]:\n    return [Part(CF.width * math.inf, 1, 1, 0, 0, 0)]\n\n\n"
+           "def zero(CF: CoordFrame) -> List[Part]:\n    return [Part(CF.width - CF.width, 1, 1, 0, 0, 0)]\n\n\n"
+           "def _same(x):\n    return x\n\n\n"
+           "def notlist(CF: CoordFrame) -> List[Part]:\n    return _same(Part(1, 1, 1, 0, 0, 0))\n\n\n"
+           "def strsize(CF: CoordFrame) -> List[Part]:\n    return [Part(_same('1'), 1, 1, 0, 0, 0)]\n")
+    lib = compile_library(src, "o.py")
+    for name in ("nan", "zero", "notlist", "strsize"):
         with pytest.raises(InvalidOutputError):
             lib.call(name, CF)
 

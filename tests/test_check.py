@@ -202,10 +202,12 @@ def test_parameter_without_default_is_a_warning_and_still_probed():
     assert fr.probes_run == 5 and fr.sources["t"] == "doc-string range [0.2, 0.8]"
 
 
-def test_unannotated_parameter_is_a_warning():
+def test_unannotated_parameter_rejects_the_function():
+    # the interface is typed (issue 10 §4): the function is rejected, not probed
     src = LIB.replace("num: int = 2", "num=2")
     report = check_source(src, "lib.py", probes=1)
-    assert [(d.code, d.severity.value) for d in report.diagnostics] == [("SD306", "warning")]
+    assert [(d.code, d.severity.value) for d in report.diagnostics] == [("SD705", "error")]
+    assert "contract" in report.functions[0].skipped
 
 
 def test_frame_param_need_not_be_documented_and_may_be():
@@ -260,9 +262,12 @@ def test_probe_resource_limit_is_sd509():
 
 
 def test_probe_bad_return_value_is_sd510():
+    # a single Part the type inference sees is SD701 at load time; one it cannot see (through
+    # an unannotated helper) is found by the probe
     src = LIB.replace("    return parts\n", "    return parts[0]\n")
-    report = check_source(src, "lib.py", probes=0)
-    assert "SD510" in codes(report)
+    assert codes(check_source(src, "lib.py", probes=0)) == ["SD701"]
+    src = LIB.replace("    return parts\n", "    return _same(parts[0])\n\n\ndef _same(x):\n    return x\n")
+    assert "SD510" in codes(check_source(src, "lib.py", probes=0))
 
 
 def test_each_probe_code_is_reported_once_per_function():

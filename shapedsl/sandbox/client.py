@@ -95,7 +95,7 @@ _WORKERS: dict[int, Worker] = {}
 def call(mode: str, source: str, filename: str, function: str, args: list, kwargs: dict, seed: int,
          limits: Limits = DEFAULT_LIMITS, search_dirs: tuple = ()) -> list:
     """Run one call in the worker; returns a list of shapedsl Parts or raises the usual errors."""
-    from shapedsl.values import CoordFrame, Part
+    from shapedsl.values import CoordFrame
     worker = _WORKERS.setdefault(limits.memory_mb, Worker(limits.memory_mb))
     wire_args = [{"frame": list(a.as_tuple())} if isinstance(a, CoordFrame) else a for a in args]
     req = {"mode": mode, "source": source, "filename": filename, "function": function,
@@ -104,13 +104,8 @@ def call(mode: str, source: str, filename: str, function: str, args: list, kwarg
            "limits": {k: getattr(limits, k) for k in limits.__dataclass_fields__}}
     ans = worker.request(req, limits.timeout_s)
     if ans.get("ok"):
-        parts = []
-        for row in ans.get("parts", []):
-            if not (isinstance(row, list) and len(row) == 7 and all(type(v) in (int, float) for v in row[:6])
-                    and (row[6] is None or isinstance(row[6], str))):
-                raise ShapeDSLError("the worker sent a malformed part")
-            parts.append(Part(*row[:6], name=row[6], origin=function))
-        return parts
+        from shapedsl.library import parts_from_wire
+        return parts_from_wire(ans.get("parts"), function, limits=limits)
     kind = ans.get("kind")
     msg = str(ans.get("message", ""))[:2000]
     if kind == "user":
@@ -121,5 +116,5 @@ def call(mode: str, source: str, filename: str, function: str, args: list, kwarg
         res = ans.get("resource") if ans.get("resource") in Limits.__dataclass_fields__ else "memory_mb"
         raise ResourceLimitError(res, msg)
     if kind == "invalid":
-        raise InvalidOutputError(f"{function}(): {msg}")
+        raise InvalidOutputError(msg if msg.startswith(f"{function}()") else f"{function}(): {msg}")
     raise ShapeDSLError(f"{function}(): {msg}")

@@ -25,6 +25,7 @@ from RestrictedPython.Eval import default_guarded_getitem, default_guarded_getit
 from RestrictedPython.Guards import guarded_iter_unpack_sequence, guarded_unpack_sequence, safer_getattr
 from RestrictedPython.PrintCollector import PrintCollector
 
+from shapedsl import builtins as B
 from shapedsl import pyref
 
 
@@ -46,12 +47,9 @@ def compile_source(source: str, filename: str):
     return result
 
 
-_MATH_NAMES = ("sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
-               "exp", "log", "log10", "log2", "pow", "fabs", "hypot", "radians", "degrees", "floor",
-               "ceil", "trunc", "copysign", "fmod", "isclose", "isfinite", "isinf", "isnan", "fsum",
-               "pi", "e", "tau", "inf", "nan")
-_RANDOM_NAMES = ("random", "uniform", "randint", "randrange", "choice", "choices", "shuffle", "sample",
-                 "gauss", "normalvariate", "triangular", "betavariate", "expovariate", "lognormvariate")
+# the same names as the subset's `math` and `random` (one table: shapedsl.builtins)
+_MATH_NAMES = tuple(B.MATH.attrs)
+_RANDOM_NAMES = tuple(B.RANDOM.attrs)
 
 
 class _Facade(types.SimpleNamespace):

@@ -6,33 +6,21 @@ from __future__ import annotations
 
 import hashlib
 import json
-import math
 import sys
 import traceback
 
 MAX_ANSWER = 8 * 1024 * 1024
 
 
-def _parts(result) -> list:
-    if not isinstance(result, list):
-        raise _Invalid(f"returned {type(result).__name__}, not a list of parts")
-    out = []
-    for i, p in enumerate(result):
-        vals = []
-        for k in ("width", "height", "depth", "x_pos", "y_pos", "z_pos"):
-            v = getattr(p, k, None)
-            if type(v) not in (int, float) or not math.isfinite(v):
-                raise _Invalid(f"part {i} has {k} = {v!r}")
-            vals.append(float(v))
-        name = getattr(p, "name", None)
-        if name is not None and not isinstance(name, str):
-            raise _Invalid(f"part {i} has a name of type {type(name).__name__}")
-        out.append(vals + [name])
-    return out
-
-
-class _Invalid(Exception):
-    pass
+def _parts(result, function: str) -> list:
+    """The RestrictedPython tier's result (CPython Part objects) as shapedsl Parts, checked and
+    sent exactly as an in-process call's (library.validate_parts, library.parts_to_wire)."""
+    from shapedsl.library import parts_to_wire, validate_parts
+    from shapedsl.values import FIELDS, Part
+    if isinstance(result, list):
+        result = [Part(*(getattr(p, k) for k in FIELDS), name=getattr(p, "name", None), origin=function)
+                  if all(hasattr(p, k) for k in FIELDS) else p for p in result]
+    return parts_to_wire(validate_parts(result, f"{function}()"))
 
 
 def _line_of(exc: BaseException, filename: str):
@@ -58,7 +46,7 @@ def handle(req: dict) -> dict:
                 if res.errors or res.code is None:
                     return {"ok": False, "kind": "compile", "message": "; ".join(res.errors)[:2000]}
                 code = _CODE[key] = res.code
-            return {"ok": True, "parts": _parts(run_function(code, req["function"], args, kwargs, seed))}
+            return {"ok": True, "parts": _parts(run_function(code, req["function"], args, kwargs, seed), req["function"])}
         import shapedsl
         from shapedsl.limits import Limits
         lib = _CODE.get(key)
@@ -66,16 +54,17 @@ def handle(req: dict) -> dict:
             lib = _CODE[key] = shapedsl.compile_library(source, filename, search_dirs=tuple(req.get("search_dirs", ())))
         frame_args = [shapedsl.CoordFrame(*a["frame"]) if isinstance(a, dict) and set(a) == {"frame"} else a for a in args]
         limits = Limits(**{k: v for k, v in req.get("limits", {}).items() if k != "isolate"})
+        from shapedsl.library import parts_to_wire
         parts = lib.call(req["function"], *frame_args, seed=seed, limits=limits, **kwargs)
-        return {"ok": True, "parts": [list(map(float, p.as_tuple())) + [p.name] for p in parts]}
-    except _Invalid as exc:
-        return {"ok": False, "kind": "invalid", "message": str(exc)}
+        return {"ok": True, "parts": parts_to_wire(parts)}
     except MemoryError:
         return {"ok": False, "kind": "limit", "resource": "memory_mb", "message": "out of memory"}
     except RecursionError:
         return {"ok": False, "kind": "limit", "resource": "call_depth", "message": "recursion too deep"}
     except Exception as exc:  # noqa: BLE001 - user code raised; report it as data
-        from shapedsl.diagnostics import ResourceLimitError, ShapeDSLError, UserCodeError
+        from shapedsl.diagnostics import InvalidOutputError, ResourceLimitError, ShapeDSLError, UserCodeError
+        if isinstance(exc, InvalidOutputError):
+            return {"ok": False, "kind": "invalid", "message": str(exc)[:2000]}
         if isinstance(exc, UserCodeError):
             return {"ok": False, "kind": "user", "error_type": exc.error_type, "message": exc.user_message,
                     "line": exc.line}

@@ -1,6 +1,6 @@
-# A copied default-ops preamble is ignored with warnings; the library itself is clean.
-# expect-warning: SD207 8:7
-# expect-warning: SD207 22:7
+# A copied preamble that is not the documented one (a __repr__ added, CoordFrame cut short) is an error: CPython would run the copy
+# expect: SD212 8:7
+# expect: SD212 22:7
 # expect-warning: SD207 27:5
 from typing import List
 

@@ -1,0 +1,641 @@
+"""One type-inference pass over the IR, whose results ``check``, the library loader (the
+interface contract, :mod:`shapedsl.contract`) and any backend read.
+
+Public API::
+
+    types = infer_module(module)          # ModuleTypes, for an ir.Module
+    ft = types.functions["four_leg_base"] # FunctionTypes, one per top-level def
+    ft.of(expr)                           # Type of any expression node of that function's body
+    ft.variables["legs"]                  # Type of a local variable (all its bindings joined)
+    ft.returns                            # [(Return node or None, Type)], None = falls off the end
+    ft.calls_not_callable                 # [(Call node, Type)]: calls of a name bound to a value
+    infer_types(fn_ir, module)            # the FunctionTypes of one FunctionDef
+
+The lattice: ``Type(kind, args)`` with kinds ``int float bool str None Part CoordFrame
+function module range`` (scalars and values), ``list`` (args: element), ``tuple`` (args: the
+items), ``dict`` (args: key, value), ``iter`` (what ``zip``/``enumerate``/``.items()`` give:
+args: element), ``union`` (args: the members, none of them a union) and ``unknown`` (the top:
+the pass could not tell; never an error by itself).  ``NEVER`` is the bottom (the element of
+``[]``).  :func:`join` is the least upper bound, except that unions wider than
+``MAX_UNION`` members become ``unknown``.  The pass is flow-insensitive: a variable's type is
+the join of everything bound to it anywhere in its function (a fixed point, so
+``parts = []; parts.append(p)`` is a ``list[Part]``).  Parameters have the type of their
+annotation, and nothing else is assumed about them.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Optional
+
+from shapedsl import ir
+from shapedsl.builtins import METHOD_NAMES
+from shapedsl.ir import T
+from shapedsl.ops import Op
+
+MAX_UNION = 6
+
+
+@dataclass(frozen=True)
+class Type:
+    kind: str
+    args: tuple = ()
+
+    def __str__(self) -> str:
+        if self.kind == "union":
+            return " | ".join(str(a) for a in self.args)
+        if self.kind in ("list", "iter") and self.args:
+            return f"{self.kind}[{self.args[0]}]"
+        if self.kind in ("tuple", "dict"):
+            return f"{self.kind}[{', '.join(str(a) for a in self.args)}]"
+        if self.kind == "function" and self.args:
+            return f"function {self.args[0]}"
+        return self.kind
+
+    @property
+    def members(self) -> tuple["Type", ...]:
+        return self.args if self.kind == "union" else (self,)
+
+
+INT, FLOAT, BOOL, STR, NONE = Type("int"), Type("float"), Type("bool"), Type("str"), Type("None")
+PART, FRAME, RANGE, UNKNOWN, NEVER = Type("Part"), Type("CoordFrame"), Type("range"), Type("unknown"), Type("never")
+NUMBER = Type("union", (FLOAT, INT))
+MODULE, FUNCTION = Type("module"), Type("function")
+
+
+def list_of(t: Type) -> Type:
+    return Type("list", (t,))
+
+
+def iter_of(t: Type) -> Type:
+    return Type("iter", (t,))
+
+
+_FROM_ANNOTATION = {T.INT: INT, T.FLOAT: FLOAT, T.BOOL: BOOL, T.STR: STR, T.FRAME: FRAME, T.PART: PART,
+                    T.NONE: NONE}
+
+
+def from_annotation(t: T) -> Type:
+    return _FROM_ANNOTATION.get(t, UNKNOWN)
+
+
+def join(a: Type, b: Type) -> Type:
+    """The least upper bound of two types."""
+    if a == NEVER or a == b:
+        return b
+    if b == NEVER:
+        return a
+    if a == UNKNOWN or b == UNKNOWN:
+        return UNKNOWN
+    if a.kind == b.kind and a.kind in ("list", "iter"):
+        return Type(a.kind, (join(a.args[0], b.args[0]),))
+    if a.kind == b.kind == "dict":
+        return Type("dict", (join(a.args[0], b.args[0]), join(a.args[1], b.args[1])))
+    if a.kind == b.kind == "tuple" and len(a.args) == len(b.args):
+        return Type("tuple", tuple(join(x, y) for x, y in zip(a.args, b.args)))
+    members: list[Type] = list(a.members)
+    for m in b.members:
+        for i, have in enumerate(members):
+            if have.kind == m.kind and (m.kind in ("list", "iter", "dict") or have == m):
+                members[i] = join(have, m)
+                break
+        else:
+            members.append(m)
+    if any(m == UNKNOWN for m in members) or len(members) > MAX_UNION:
+        return UNKNOWN
+    if len(members) == 1:
+        return members[0]
+    return Type("union", tuple(sorted(members, key=str)))
+
+
+def join_all(types) -> Type:
+    out = NEVER
+    for t in types:
+        out = join(out, t)
+    return out
+
+
+def is_numeric(t: Type) -> bool:
+    return all(m.kind in ("int", "float", "bool") for m in t.members) and t != NEVER
+
+
+def element(t: Type) -> Type:
+    """The type of what iterating over a value of type t gives."""
+    if t == NEVER:
+        return NEVER
+    out = NEVER
+    for m in t.members:
+        if m.kind in ("list", "iter"):
+            out = join(out, m.args[0])
+        elif m.kind == "tuple":
+            out = join(out, join_all(m.args))
+        elif m.kind == "dict":
+            out = join(out, m.args[0])
+        elif m == RANGE:
+            out = join(out, INT)
+        elif m == STR:
+            out = join(out, STR)
+        else:
+            return UNKNOWN
+    return UNKNOWN if out == NEVER and t.kind != "list" else out
+
+
+# ------------------------------------------------------------------ call result tables
+_BUILTIN_RESULTS = {"len": INT, "int": INT, "float": FLOAT, "bool": BOOL, "str": STR, "isinstance": BOOL,
+                    "any": BOOL, "all": BOOL, "range": RANGE, "Part": PART, "CoordFrame": FRAME,
+                    "print": NONE}
+_MATH_RESULTS = {"floor": INT, "ceil": INT, "trunc": INT, "isclose": BOOL, "isfinite": BOOL, "isinf": BOOL,
+                 "isnan": BOOL, "pi": FLOAT, "e": FLOAT, "tau": FLOAT, "inf": FLOAT, "nan": FLOAT}
+_RANDOM_RESULTS = {"randint": INT, "randrange": INT, "shuffle": NONE}
+_PRELUDE_RESULTS = {"make_part": PART, "group_parts": FRAME}
+_STR_METHODS = {"split": list_of(STR), "startswith": BOOL, "endswith": BOOL, "index": INT, "count": INT,
+                "find": INT, "isdigit": BOOL, "isalpha": BOOL}
+_MUTATORS = frozenset({"append", "extend", "insert", "pop", "remove", "clear", "sort", "reverse", "update",
+                       "setdefault", "popitem"})
+
+
+def _facade_attr(module: str, attr: str) -> Type:
+    if module == "math":
+        return _MATH_RESULTS.get(attr, FLOAT) if attr in ("pi", "e", "tau", "inf", "nan") else \
+            Type("function", (f"math.{attr}",))
+    return Type("function", (f"random.{attr}",))
+
+
+def _facade_call(name: str, args: list[Type]) -> Type:
+    module, _, attr = name.partition(".")
+    if module == "math":
+        return _MATH_RESULTS.get(attr, FLOAT)
+    if attr in ("choice",):
+        return element(args[0]) if args else UNKNOWN
+    if attr in ("choices", "sample"):
+        return list_of(element(args[0])) if args else UNKNOWN
+    return _RANDOM_RESULTS.get(attr, FLOAT)
+
+
+# ------------------------------------------------------------------ results
+@dataclass
+class FunctionTypes:
+    defn: ir.FunctionDef
+    variables: dict[str, Type] = field(default_factory=dict)
+    returns: list[tuple[Optional[ir.Return], Type]] = field(default_factory=list)
+    calls_not_callable: list[tuple[ir.Call, Type]] = field(default_factory=list)
+    nested: dict[str, "FunctionTypes"] = field(default_factory=dict)
+    _exprs: dict[int, Type] = field(default_factory=dict, repr=False)
+
+    def of(self, expr) -> Type:
+        """The type of an expression node of this function (``unknown`` for one not seen)."""
+        return self._exprs.get(id(expr), UNKNOWN)
+
+    @property
+    def return_type(self) -> Type:
+        return join_all(t for _, t in self.returns)
+
+
+@dataclass
+class ModuleTypes:
+    module: ir.Module
+    constants: dict[str, Type] = field(default_factory=dict)
+    functions: dict[str, FunctionTypes] = field(default_factory=dict)
+
+
+def infer_module(module: ir.Module) -> ModuleTypes:
+    """Types of every module constant and every top-level function of ``module``."""
+    mt = ModuleTypes(module)
+    ctx = _Context(module, mt)
+    const_env = _Env(None, {})
+    inf = _FunctionInference(ctx, None, const_env)
+    for st in module.constants:
+        try:
+            t = inf.expr(st.value)
+        except RecursionError:
+            t = UNKNOWN
+        for target in st.targets:
+            if isinstance(target, ir.Name):
+                mt.constants[target.id] = join(mt.constants.get(target.id, NEVER), t)
+    for name in module.functions:
+        ctx.function(name)
+    return mt
+
+
+def infer_types(fn: ir.FunctionDef, module: Optional[ir.Module] = None) -> FunctionTypes:
+    """The types of one function (``module`` gives its globals; without it they are unknown)."""
+    if module is not None and module.functions.get(fn.name) is fn:
+        return infer_module(module).functions[fn.name]
+    ctx = _Context(module, ModuleTypes(module) if module else None)
+    return _FunctionInference(ctx, fn, _Env(None, {})).run()
+
+
+class _Context:
+    def __init__(self, module: Optional[ir.Module], mt: Optional[ModuleTypes]):
+        self.module, self.mt = module, mt
+        self.in_progress: set[str] = set()
+        self.imports = {bound: (mod, attr) for bound, mod, attr in module.imports} if module else {}
+
+    def function(self, name: str) -> Optional[FunctionTypes]:
+        if self.mt is None or name not in self.module.functions:
+            return None
+        if name in self.mt.functions:
+            return self.mt.functions[name]
+        if name in self.in_progress:          # recursion (a check error anyway): no answer
+            return None
+        self.in_progress.add(name)
+        defn = self.module.functions[name]
+        try:
+            ft = _FunctionInference(self, defn, _Env(None, {})).run()
+        except RecursionError:                 # an expression nested too deep: nothing is known
+            ft = FunctionTypes(defn, returns=[(None, UNKNOWN)])
+        finally:
+            self.in_progress.discard(name)
+        self.mt.functions[name] = ft
+        return ft
+
+    def global_type(self, name: str) -> Type:
+        if name in self.imports:
+            mod, attr = self.imports[name]
+            return MODULE if attr is None else _facade_attr(mod, attr)
+        if name in _PRELUDE_RESULTS or (self.module is not None and name in self.module.functions):
+            return Type("function", (name,))
+        if self.mt is not None and name in self.mt.constants:
+            return self.mt.constants[name]
+        return UNKNOWN
+
+
+class _Env:
+    def __init__(self, parent: Optional["_Env"], vars: dict, transient: bool = False):
+        self.parent, self.vars = parent, vars
+        self.transient = transient            # a comprehension's scope: rebuilt on every visit
+        self.defs: dict[str, ir.FunctionDef] = {}
+
+    def up(self, depth: int) -> Optional["_Env"]:
+        env = self
+        for _ in range(depth):
+            env = env.parent
+            if env is None:
+                return None
+        return env
+
+
+_MAX_ROUNDS = 8
+
+
+class _FunctionInference:
+    def __init__(self, ctx: _Context, fn: Optional[ir.FunctionDef], env: _Env):
+        self.ctx, self.fn = ctx, fn
+        self.env = env
+        self.out = FunctionTypes(fn) if fn is not None else None
+        self.changed = False
+        self.final = False
+
+    # ---------------------------------------------------------------- driver
+    def run(self) -> FunctionTypes:
+        fn, out = self.fn, self.out
+        for p in fn.params:
+            self.env.vars[p.name] = from_annotation(p.type)
+        for _ in range(_MAX_ROUNDS):
+            self.changed = False
+            self.block(fn.body)
+            if not self.changed:
+                break
+        else:                                  # no fixed point: what did not settle is unknown
+            for name in fn.locals:
+                if name not in {p.name for p in fn.params}:
+                    self.env.vars[name] = UNKNOWN
+        self.final = True
+        out.returns.clear()
+        self.block(fn.body)
+        if not _terminates(fn.body):
+            out.returns.append((None, NONE))
+        out.variables = dict(self.env.vars)
+        for name, d in self.env.defs.items():
+            out.nested[name] = _FunctionInference(self.ctx, d, _Env(self.env, {})).run()
+        return out
+
+    def record(self, node, t: Type) -> Type:
+        if self.out is not None:
+            self.out._exprs[id(node)] = t
+        return t
+
+    def bind_name(self, name: ir.Name, t: Type) -> None:
+        env = self.env.up(name.depth) if name.scope is ir.Scope.LOCAL else None
+        if env is None:
+            return
+        old = env.vars.get(name.id, NEVER)
+        new = join(old, t)
+        if new != old:
+            env.vars[name.id] = new
+            self.changed = self.changed or not env.transient
+
+    def bind(self, target, t: Type) -> None:
+        if isinstance(target, ir.Name):
+            self.record(target, t)
+            self.bind_name(target, t)
+        elif isinstance(target, ir.TupleTarget):
+            if t.kind == "tuple" and len(t.args) == len(target.elts):
+                items = t.args
+            else:
+                items = (element(t),) * len(target.elts)
+            for sub, it in zip(target.elts, items):
+                self.bind(sub, it)
+        elif isinstance(target, ir.Subscript):
+            container = self.expr(target.value)
+            self.expr(target.index)
+            if isinstance(target.value, ir.Name):
+                if container.kind == "list":
+                    self.bind_name(target.value, list_of(t))
+                elif container.kind == "dict":
+                    self.bind_name(target.value, Type("dict", (self.of_index(target.index), t)))
+
+    def of_index(self, index) -> Type:
+        return self.out._exprs.get(id(index), UNKNOWN) if self.out is not None else UNKNOWN
+
+    # ---------------------------------------------------------------- statements
+    def block(self, stmts) -> None:
+        for st in stmts:
+            self.stmt(st)
+
+    def stmt(self, st) -> None:
+        if isinstance(st, ir.Assign):
+            t = self.expr(st.value)
+            for target in st.targets:
+                self.bind(target, t)
+        elif isinstance(st, ir.AugAssign):
+            t = self.binop(st.op, self.expr(st.target) if not isinstance(st.target, ir.TupleTarget) else UNKNOWN,
+                           self.expr(st.value))
+            self.bind(st.target, t)
+        elif isinstance(st, ir.ExprStmt):
+            self.expr(st.value)
+        elif isinstance(st, ir.If):
+            self.expr(st.test)
+            self.block(st.body)
+            self.block(st.orelse)
+        elif isinstance(st, ir.For):
+            self.bind(st.target, element(self.expr(st.iter)))
+            self.block(st.body)
+            self.block(st.orelse)
+        elif isinstance(st, ir.While):
+            self.expr(st.test)
+            self.block(st.body)
+            self.block(st.orelse)
+        elif isinstance(st, ir.Return):
+            t = self.expr(st.value) if st.value is not None else NONE
+            if self.final and self.out is not None:
+                self.out.returns.append((st, t))
+        elif isinstance(st, ir.Assert):
+            self.expr(st.test)
+            if st.msg is not None:
+                self.expr(st.msg)
+        elif isinstance(st, ir.Raise):
+            for a in st.args:
+                self.expr(a)
+        elif isinstance(st, ir.FunctionDef):
+            self.env.defs[st.name] = st
+            self.bind_name(ir.Name(st.name, st.span), Type("function", (st.name,)))
+
+    # ---------------------------------------------------------------- expressions
+    def expr(self, e) -> Type:
+        return self.record(e, self._expr(e))
+
+    def _expr(self, e) -> Type:
+        if isinstance(e, ir.Const):
+            return _const(e.value)
+        if isinstance(e, ir.Name):
+            if e.scope is ir.Scope.LOCAL:
+                env = self.env.up(e.depth)
+                return env.vars.get(e.id, NEVER if not self.final else UNKNOWN) if env is not None else UNKNOWN
+            if e.scope is ir.Scope.GLOBAL:
+                return self.ctx.global_type(e.id)
+            return Type("function", (e.id,))
+        if isinstance(e, ir.BinOp):
+            return self.binop(e.op, self.expr(e.left), self.expr(e.right))
+        if isinstance(e, ir.UnaryOp):
+            t = self.expr(e.operand)
+            if e.op is Op.NOT:
+                return BOOL
+            if t == NEVER:
+                return NEVER
+            return INT if t == BOOL else (t if is_numeric(t) else UNKNOWN)
+        if isinstance(e, ir.Compare):
+            self.expr(e.left)
+            for c in e.comparators:
+                self.expr(c)
+            return BOOL
+        if isinstance(e, ir.BoolOp):
+            return join_all([self.expr(v) for v in e.values])
+        if isinstance(e, ir.IfExp):
+            self.expr(e.test)
+            return join(self.expr(e.body), self.expr(e.orelse))
+        if isinstance(e, ir.Call):
+            return self.call(e)
+        if isinstance(e, ir.Attribute):
+            t = self.expr(e.value)
+            if t == NEVER:
+                return NEVER
+            if t == MODULE and isinstance(e.value, ir.Name) and e.value.id in self.ctx.imports:
+                return _facade_attr(self.ctx.imports[e.value.id][0], e.attr)
+            if all(m in (PART, FRAME) for m in t.members):
+                if e.attr in ("dimensions", "position"):
+                    return Type("tuple", (NUMBER,) * 3)
+                return STR if e.attr == "name" else NUMBER
+            return Type("method", (t, e.attr)) if e.attr in METHOD_NAMES else UNKNOWN
+        if isinstance(e, ir.Subscript):
+            t, i = self.expr(e.value), self.expr(e.index)
+            return self.subscript(t, i, e.index)
+        if isinstance(e, ir.Slice):
+            for part in (e.lower, e.upper, e.step):
+                if part is not None:
+                    self.expr(part)
+            return Type("slice")
+        if isinstance(e, ir.ListExpr):
+            return list_of(join_all([self.expr(x) for x in e.elts]))
+        if isinstance(e, ir.TupleExpr):
+            return Type("tuple", tuple(self.expr(x) for x in e.elts))
+        if isinstance(e, ir.DictExpr):
+            return Type("dict", (join_all([self.expr(k) for k in e.keys]), join_all([self.expr(v) for v in e.values])))
+        if isinstance(e, ir.Comprehension):
+            return self.comprehension(e)
+        if isinstance(e, ir.FString):
+            for part in e.parts:
+                if isinstance(part, ir.FormattedValue):
+                    self.expr(part.value)
+            return STR
+        return UNKNOWN
+
+    def subscript(self, t: Type, i: Type, index) -> Type:
+        if t == NEVER:
+            return NEVER
+        sliced = i.kind == "slice"
+        out = NEVER
+        for m in t.members:
+            if m.kind == "list":
+                out = join(out, m if sliced else m.args[0])
+            elif m == STR:
+                out = join(out, STR)
+            elif m.kind == "tuple":
+                if sliced:
+                    out = join(out, UNKNOWN)
+                elif isinstance(index, ir.Const) and type(index.value) is int and -len(m.args) <= index.value < len(m.args):
+                    out = join(out, m.args[index.value])
+                else:
+                    out = join(out, join_all(m.args) if m.args else UNKNOWN)
+            elif m.kind == "dict":
+                out = join(out, m.args[1])
+            else:
+                return UNKNOWN
+        return UNKNOWN if out == NEVER else out
+
+    def comprehension(self, e: ir.Comprehension) -> Type:
+        saved = self.env
+        try:
+            for gen in e.generators:
+                it = self.expr(gen.iter)
+                self.env = _Env(self.env, {}, transient=True)
+                self.bind(gen.target, element(it))
+                for cond in gen.ifs:
+                    self.expr(cond)
+            elt = self.expr(e.elt)
+            if e.kind is ir.CompKind.DICT:
+                return Type("dict", (elt, self.expr(e.value)))
+            return list_of(elt) if e.kind is ir.CompKind.LIST else iter_of(elt)
+        finally:
+            self.env = saved
+
+    def binop(self, op: Op, a: Type, b: Type) -> Type:
+        if NEVER in (a, b):                    # not bound yet in this round of the fixed point
+            return NEVER
+        if is_numeric(a) and is_numeric(b):
+            out = NEVER
+            for x in a.members:
+                for y in b.members:
+                    out = join(out, _arith(op, x, y))
+            return out
+        if op is Op.ADD and a.kind == b.kind and a.kind in ("list", "str"):
+            return join(a, b)
+        if op is Op.ADD and a.kind == b.kind == "tuple":
+            return Type("tuple", a.args + b.args)
+        if op is Op.MUL and a.kind in ("list", "str") and is_numeric(b):
+            return a
+        if op is Op.MUL and b.kind in ("list", "str") and is_numeric(a):
+            return b
+        if op is Op.MOD and a == STR:
+            return STR
+        return UNKNOWN
+
+    def call(self, e: ir.Call) -> Type:
+        f = self.expr(e.func)
+        args = [self.expr(a) for a in e.args]
+        kw = {k.name: self.expr(k.value) for k in e.keywords}
+        if f == NEVER:
+            return NEVER
+        if f.kind == "method":
+            return self.method(e, f.args[0], f.args[1], args)
+        if f.kind != "function":
+            if self.final and f not in (UNKNOWN, NEVER) and not any(m.kind == "function" for m in f.members) \
+                    and self.out is not None:
+                self.out.calls_not_callable.append((e, f))
+            return UNKNOWN
+        name = f.args[0] if f.args else ""
+        if isinstance(e.func, ir.Name) and e.func.scope is ir.Scope.BUILTIN:
+            return self.builtin(name, args, kw)
+        if name.startswith(("math.", "random.")):
+            return _facade_call(name, args)
+        if name in _PRELUDE_RESULTS and not (self.ctx.module and name in self.ctx.module.functions):
+            return _PRELUDE_RESULTS[name]
+        if isinstance(e.func, ir.Name) and e.func.scope is ir.Scope.LOCAL:
+            env = self.env.up(e.func.depth)
+            d = env.defs.get(e.func.id) if env is not None else None
+            if d is None or d.name in self.ctx.in_progress:
+                return UNKNOWN
+            self.ctx.in_progress.add(d.name)
+            try:
+                return _FunctionInference(self.ctx, d, _Env(env, {})).run().return_type
+            finally:
+                self.ctx.in_progress.discard(d.name)
+        ft = self.ctx.function(name)
+        return ft.return_type if ft is not None else UNKNOWN
+
+    def builtin(self, name: str, args: list[Type], kw: dict) -> Type:
+        if name in _BUILTIN_RESULTS:
+            return _BUILTIN_RESULTS[name]
+        first = args[0] if args else UNKNOWN
+        if first == NEVER and name in ("abs", "round", "sum"):
+            return NEVER
+        if name == "abs":
+            return INT if first == BOOL else (first if is_numeric(first) else UNKNOWN)
+        if name == "round":
+            return INT if len(args) == 1 else (first if is_numeric(first) else UNKNOWN)
+        if name in ("min", "max"):
+            return element(first) if len(args) == 1 else join_all(args)
+        if name == "sum":
+            el = element(first)
+            return join(INT if len(args) < 2 else args[1], el) if is_numeric(el) or el == NEVER else UNKNOWN
+        if name in ("sorted", "list"):
+            return list_of(element(first)) if args else list_of(NEVER)
+        if name == "reversed":
+            return iter_of(element(first))
+        if name == "enumerate":
+            return iter_of(Type("tuple", (INT, element(first))))
+        if name == "zip":
+            return iter_of(Type("tuple", tuple(element(a) for a in args)))
+        if name == "dict" and not args:
+            return Type("dict", (NEVER, NEVER))
+        return UNKNOWN
+
+    def method(self, e: ir.Call, recv: Type, attr: str, args: list[Type]) -> Type:
+        target = e.func.value if isinstance(e.func, ir.Attribute) else None
+        if recv.kind == "list":
+            if isinstance(target, ir.Name) and args:
+                if attr in ("append", "insert"):
+                    self.bind_name(target, list_of(args[-1]))
+                elif attr == "extend":
+                    self.bind_name(target, list_of(element(args[0])))
+            if attr == "pop":
+                return recv.args[0]
+            return INT if attr in ("index", "count") else NONE
+        if recv == STR:
+            return _STR_METHODS.get(attr, STR)
+        if recv.kind == "dict":
+            k, v = recv.args
+            if attr == "get":
+                return join(v, args[1] if len(args) > 1 else NONE)
+            return {"keys": iter_of(k), "values": iter_of(v), "items": iter_of(Type("tuple", (k, v)))}.get(attr, UNKNOWN)
+        return UNKNOWN
+
+
+def _const(v) -> Type:
+    if v is None:
+        return NONE
+    if v is Ellipsis:
+        return UNKNOWN
+    return {bool: BOOL, int: INT, float: FLOAT, str: STR}.get(type(v), UNKNOWN)
+
+
+def _arith(op: Op, x: Type, y: Type) -> Type:
+    if op is Op.DIV:
+        return FLOAT
+    if x == FLOAT or y == FLOAT:
+        return FLOAT
+    if op is Op.POW:
+        return NUMBER                          # int ** negative int is a float
+    return INT
+
+
+def _terminates(stmts) -> bool:
+    """Whether running ``stmts`` never reaches their end (every path returns or raises)."""
+    for st in stmts:
+        if isinstance(st, (ir.Return, ir.Raise)):
+            return True
+        if isinstance(st, ir.If) and _terminates(st.body) and _terminates(st.orelse):
+            return True
+        if isinstance(st, ir.While) and isinstance(st.test, ir.Const) and st.test.value and not _breaks(st.body):
+            return True
+        if isinstance(st, ir.Assert) and isinstance(st.test, ir.Const) and not st.test.value:
+            return True
+    return False
+
+
+def _breaks(stmts) -> bool:
+    for st in stmts:
+        if isinstance(st, ir.Break):
+            return True
+        if isinstance(st, ir.If) and (_breaks(st.body) or _breaks(st.orelse)):
+            return True
+    return False
