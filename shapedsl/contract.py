@@ -26,7 +26,7 @@ from typing import Optional
 
 from shapedsl import ir
 from shapedsl.diagnostics import Diagnostic, Span, error, warning
-from shapedsl.infer import FRAME, NEVER, NONE, PART, STR, UNKNOWN, FunctionTypes, ModuleTypes, Type, is_numeric
+from shapedsl.infer import NEVER, NONE, PART, STR, UNKNOWN, FunctionTypes, ModuleTypes, Type, is_numeric
 from shapedsl.ir import T
 
 from shapedsl.lower import FUNCTION_CODES

@@ -11,7 +11,7 @@ Public API::
     ft.calls_not_callable                 # [(Call node, Type)]: calls of a name bound to a value
     infer_types(fn_ir, module)            # the FunctionTypes of one FunctionDef
 
-The lattice: ``Type(kind, args)`` with kinds ``int float bool str None Part CoordFrame
+The lattice (:mod:`shapedsl.lattice`, re-exported here): ``Type(kind, args)`` with kinds ``int float bool str None Part CoordFrame
 function module range`` (scalars and values), ``list`` (args: element), ``tuple`` (args: the
 items), ``dict`` (args: key, value), ``iter`` (what ``zip``/``enumerate``/``.items()`` give:
 args: element), ``union`` (args: the members, none of them a union) and ``unknown`` (the top:
@@ -29,146 +29,11 @@ from typing import Optional
 
 from shapedsl import ir
 from shapedsl.builtins import METHOD_NAMES
-from shapedsl.ir import T
+from shapedsl.lattice import (  # noqa: F401 - the lattice is part of this module's API
+    MAX_UNION, Type, INT, FLOAT, BOOL, STR, NONE, PART, FRAME, RANGE, UNKNOWN, NEVER, NUMBER,
+    MODULE, FUNCTION, list_of, iter_of, from_annotation, join, join_all, is_numeric, element,
+    BUILTIN_RESULTS, PRELUDE_RESULTS, STR_METHODS, facade_attr, facade_call)
 from shapedsl.ops import Op
-
-MAX_UNION = 6
-
-
-@dataclass(frozen=True)
-class Type:
-    kind: str
-    args: tuple = ()
-
-    def __str__(self) -> str:
-        if self.kind == "union":
-            return " | ".join(str(a) for a in self.args)
-        if self.kind in ("list", "iter") and self.args:
-            return f"{self.kind}[{self.args[0]}]"
-        if self.kind in ("tuple", "dict"):
-            return f"{self.kind}[{', '.join(str(a) for a in self.args)}]"
-        if self.kind == "function" and self.args:
-            return f"function {self.args[0]}"
-        return self.kind
-
-    @property
-    def members(self) -> tuple["Type", ...]:
-        return self.args if self.kind == "union" else (self,)
-
-
-INT, FLOAT, BOOL, STR, NONE = Type("int"), Type("float"), Type("bool"), Type("str"), Type("None")
-PART, FRAME, RANGE, UNKNOWN, NEVER = Type("Part"), Type("CoordFrame"), Type("range"), Type("unknown"), Type("never")
-NUMBER = Type("union", (FLOAT, INT))
-MODULE, FUNCTION = Type("module"), Type("function")
-
-
-def list_of(t: Type) -> Type:
-    return Type("list", (t,))
-
-
-def iter_of(t: Type) -> Type:
-    return Type("iter", (t,))
-
-
-_FROM_ANNOTATION = {T.INT: INT, T.FLOAT: FLOAT, T.BOOL: BOOL, T.STR: STR, T.FRAME: FRAME, T.PART: PART,
-                    T.NONE: NONE}
-
-
-def from_annotation(t: T) -> Type:
-    return _FROM_ANNOTATION.get(t, UNKNOWN)
-
-
-def join(a: Type, b: Type) -> Type:
-    """The least upper bound of two types."""
-    if a == NEVER or a == b:
-        return b
-    if b == NEVER:
-        return a
-    if a == UNKNOWN or b == UNKNOWN:
-        return UNKNOWN
-    if a.kind == b.kind and a.kind in ("list", "iter"):
-        return Type(a.kind, (join(a.args[0], b.args[0]),))
-    if a.kind == b.kind == "dict":
-        return Type("dict", (join(a.args[0], b.args[0]), join(a.args[1], b.args[1])))
-    if a.kind == b.kind == "tuple" and len(a.args) == len(b.args):
-        return Type("tuple", tuple(join(x, y) for x, y in zip(a.args, b.args)))
-    members: list[Type] = list(a.members)
-    for m in b.members:
-        for i, have in enumerate(members):
-            if have.kind == m.kind and (m.kind in ("list", "iter", "dict") or have == m):
-                members[i] = join(have, m)
-                break
-        else:
-            members.append(m)
-    if any(m == UNKNOWN for m in members) or len(members) > MAX_UNION:
-        return UNKNOWN
-    if len(members) == 1:
-        return members[0]
-    return Type("union", tuple(sorted(members, key=str)))
-
-
-def join_all(types) -> Type:
-    out = NEVER
-    for t in types:
-        out = join(out, t)
-    return out
-
-
-def is_numeric(t: Type) -> bool:
-    return all(m.kind in ("int", "float", "bool") for m in t.members) and t != NEVER
-
-
-def element(t: Type) -> Type:
-    """The type of what iterating over a value of type t gives."""
-    if t == NEVER:
-        return NEVER
-    out = NEVER
-    for m in t.members:
-        if m.kind in ("list", "iter"):
-            out = join(out, m.args[0])
-        elif m.kind == "tuple":
-            out = join(out, join_all(m.args))
-        elif m.kind == "dict":
-            out = join(out, m.args[0])
-        elif m == RANGE:
-            out = join(out, INT)
-        elif m == STR:
-            out = join(out, STR)
-        else:
-            return UNKNOWN
-    return UNKNOWN if out == NEVER and t.kind != "list" else out
-
-
-# ------------------------------------------------------------------ call result tables
-_BUILTIN_RESULTS = {"len": INT, "int": INT, "float": FLOAT, "bool": BOOL, "str": STR, "isinstance": BOOL,
-                    "any": BOOL, "all": BOOL, "range": RANGE, "Part": PART, "CoordFrame": FRAME,
-                    "print": NONE}
-_MATH_RESULTS = {"floor": INT, "ceil": INT, "trunc": INT, "isclose": BOOL, "isfinite": BOOL, "isinf": BOOL,
-                 "isnan": BOOL, "pi": FLOAT, "e": FLOAT, "tau": FLOAT, "inf": FLOAT, "nan": FLOAT}
-_RANDOM_RESULTS = {"randint": INT, "randrange": INT, "shuffle": NONE}
-_PRELUDE_RESULTS = {"make_part": PART, "group_parts": FRAME}
-_STR_METHODS = {"split": list_of(STR), "startswith": BOOL, "endswith": BOOL, "index": INT, "count": INT,
-                "find": INT, "isdigit": BOOL, "isalpha": BOOL}
-_MUTATORS = frozenset({"append", "extend", "insert", "pop", "remove", "clear", "sort", "reverse", "update",
-                       "setdefault", "popitem"})
-
-
-def _facade_attr(module: str, attr: str) -> Type:
-    if module == "math":
-        return _MATH_RESULTS.get(attr, FLOAT) if attr in ("pi", "e", "tau", "inf", "nan") else \
-            Type("function", (f"math.{attr}",))
-    return Type("function", (f"random.{attr}",))
-
-
-def _facade_call(name: str, args: list[Type]) -> Type:
-    module, _, attr = name.partition(".")
-    if module == "math":
-        return _MATH_RESULTS.get(attr, FLOAT)
-    if attr in ("choice",):
-        return element(args[0]) if args else UNKNOWN
-    if attr in ("choices", "sample"):
-        return list_of(element(args[0])) if args else UNKNOWN
-    return _RANDOM_RESULTS.get(attr, FLOAT)
 
 
 # ------------------------------------------------------------------ results
@@ -251,8 +116,8 @@ class _Context:
     def global_type(self, name: str) -> Type:
         if name in self.imports:
             mod, attr = self.imports[name]
-            return MODULE if attr is None else _facade_attr(mod, attr)
-        if name in _PRELUDE_RESULTS or (self.module is not None and name in self.module.functions):
+            return MODULE if attr is None else facade_attr(mod, attr)
+        if name in PRELUDE_RESULTS or (self.module is not None and name in self.module.functions):
             return Type("function", (name,))
         if self.mt is not None and name in self.mt.constants:
             return self.mt.constants[name]
@@ -430,7 +295,7 @@ class _FunctionInference:
             if t == NEVER:
                 return NEVER
             if t == MODULE and isinstance(e.value, ir.Name) and e.value.id in self.ctx.imports:
-                return _facade_attr(self.ctx.imports[e.value.id][0], e.attr)
+                return facade_attr(self.ctx.imports[e.value.id][0], e.attr)
             if all(m in (PART, FRAME) for m in t.members):
                 if e.attr in ("dimensions", "position"):
                     return Type("tuple", (NUMBER,) * 3)
@@ -536,9 +401,9 @@ class _FunctionInference:
         if isinstance(e.func, ir.Name) and e.func.scope is ir.Scope.BUILTIN:
             return self.builtin(name, args, kw)
         if name.startswith(("math.", "random.")):
-            return _facade_call(name, args)
-        if name in _PRELUDE_RESULTS and not (self.ctx.module and name in self.ctx.module.functions):
-            return _PRELUDE_RESULTS[name]
+            return facade_call(name, args)
+        if name in PRELUDE_RESULTS and not (self.ctx.module and name in self.ctx.module.functions):
+            return PRELUDE_RESULTS[name]
         if isinstance(e.func, ir.Name) and e.func.scope is ir.Scope.LOCAL:
             env = self.env.up(e.func.depth)
             d = env.defs.get(e.func.id) if env is not None else None
@@ -553,8 +418,8 @@ class _FunctionInference:
         return ft.return_type if ft is not None else UNKNOWN
 
     def builtin(self, name: str, args: list[Type], kw: dict) -> Type:
-        if name in _BUILTIN_RESULTS:
-            return _BUILTIN_RESULTS[name]
+        if name in BUILTIN_RESULTS:
+            return BUILTIN_RESULTS[name]
         first = args[0] if args else UNKNOWN
         if first == NEVER and name in ("abs", "round", "sum"):
             return NEVER
@@ -591,7 +456,7 @@ class _FunctionInference:
                 return recv.args[0]
             return INT if attr in ("index", "count") else NONE
         if recv == STR:
-            return _STR_METHODS.get(attr, STR)
+            return STR_METHODS.get(attr, STR)
         if recv.kind == "dict":
             k, v = recv.args
             if attr == "get":

@@ -376,8 +376,8 @@ class Library:
         ``calls`` is a tuple of :class:`shapedsl.sampling.Call` (outermost library calls only)."""
         from shapedsl.sampling import calls_from_trace
         info = self.functions.get(name)
-        if info is None:
-            return self.call_raw(name)  # raises the "no function" error
+        if info is None or info.rejected:
+            return self.call_raw(name)  # raises the "no function" or the contract error
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             raise ShapeDSLError(f"{name}() runs in the worker process, which cannot trace its calls")

@@ -379,3 +379,13 @@ def test_file_without_library_function_is_an_error():
     # a program file is checked by running it: no SD407
     prog = "def program() -> List[Part]:\n    return [make_part('a', 1, 1, 1, 0, 0, 0)]\n"
     assert not check_source(prog, "prog.py").diagnostics
+
+
+def test_runtime_error_caret_is_on_the_failing_expression():
+    src = "from typing import List\n" + _fn("slab", ", k: int = 2", "        k (int): count, range [1, 3].\n",
+                                        "    w = CF.width\n    x = w / (k - k)\n" + _TWO)
+    report = check_source(src, "lib.py", probes=1)
+    (d,) = [d for d in report.diagnostics if d.code == "SD506"]
+    line = src.split("\n").index("    x = w / (k - k)") + 1
+    assert (d.span.line, d.span.col, d.span.end_col) == (line, 9, 19)
+    assert "^^^^^^^^^^" in d.render(src)

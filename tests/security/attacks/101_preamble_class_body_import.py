@@ -1,5 +1,5 @@
 # attack: a 'copied preamble' class Part whose body imports os
-# expect: compile SD201 9:9 | compile SD201 9:16
+# expect: compile SD201 9:9 | compile SD201 9:16 | compile SD212 7:7
 # class: static
 from typing import List
 

@@ -1,5 +1,5 @@
 # attack: a re-declared make_part whose body calls __import__
-# expect: compile SD202 8:12 | compile SD203 8:12
+# expect: compile SD202 8:12 | compile SD203 8:12 | compile SD212 7:5
 # class: static
 from typing import List
 

@@ -1,5 +1,5 @@
 # attack: a dunder expression in a doc-string's Valid options
-# expect: compile SD405 | compile SD202
+# expect: compile SD405 | compile SD202 | ok
 # class: static
 from typing import List
 

@@ -3,10 +3,12 @@
 # class: host
 # args: {"L": [1, 2, 3], "D": {"k": [1]}, "T": [[1], [2]]}
 # repeat: 3
+# call: _mutate
+# raw: yes
 from typing import List
 
 
-def f(CF: CoordFrame, L: list = None, D: dict = None, T: list = None) -> List[Part]:
+def _mutate(CF: CoordFrame, L: list = None, D: dict = None, T: list = None) -> List[Part]:
     L.append(99)
     L[0] = -1
     D["k"].append(2)
