@@ -356,8 +356,9 @@ class FunctionCompiler:
             return py
         if node.scope is Scope.BUILTIN:
             return self.k(B.FUNCTIONS[node.id])
-        if node.id not in self.globals:
-            raise Unsupported(f"global '{node.id}' is not bound when the function is compiled")
+        if node.id not in self.globals:     # never defined (check's SD301): NameError when reached
+            self.emit(f"raise _Raised('NameError', {self.k(f'name {node.id!r} is not defined')}, {self.k(node.span)})")
+            return "None"
         value = self.globals[node.id]
         if isinstance(value, _IMMUTABLE):
             return self.k(value)

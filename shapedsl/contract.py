@@ -97,7 +97,13 @@ def _returns(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
 
     for ret, t in ft.returns:
         span = ret.span if ret is not None else _end_span(fn)
-        for m in t.members:
+        members = t.members
+        if any(m.kind == "list" for m in members):
+            # a variable that holds a list on some path and something else on another
+            # (``parts = None`` first, say): the pass is flow-insensitive, so it cannot tell
+            # which one reaches this return; only the list is checked
+            members = tuple(m for m in members if m.kind == "list")
+        for m in members:
             if m == NONE:
                 add("SD703", span, f"library function '{fn.name}' returns None "
                     + ("here" if ret is not None else "when it reaches the end of its body"),
@@ -106,7 +112,8 @@ def _returns(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
                 add("SD707", span, f"library function '{fn.name}' returns a {m.kind} value, not a list of parts",
                     "call it: return f(CF), not f")
             elif m.kind == "list":
-                bad = [e for e in m.args[0].members if e.kind in _VALUES and e != PART]
+                # None slots (``[None] * n`` filled in later) are left to the run-time check
+                bad = [e for e in m.args[0].members if e.kind in _VALUES and e not in (PART, NONE)]
                 if bad:
                     nested = any(e.kind in ("list", "tuple") for e in bad)
                     add("SD702", span, f"library function '{fn.name}' returns a "

@@ -114,8 +114,15 @@ def test_stubs_helpers_and_good_libraries_are_not_rejected():
     src = ("from typing import List\n\n\ndef g(CF: CoordFrame) -> List[Part]:\n" + _GOOD
            + "\n\ndef stub(CF: CoordFrame, n: int = 2) -> List[Part]:\n" + _DOC + "    ...\n"
            + "\n\ndef _one(cf: CoordFrame) -> Part:\n    return make_part('x', 1, 1, 1, 0, 0, 0)\n")
+    # what a flow-insensitive pass cannot decide is left to the run: a list pre-filled with None,
+    # a variable that is None before it becomes the list
+    src += ("\n\ndef slots(CF: CoordFrame, b: bool = True) -> List[Part]:\n" + _DOC
+            + "    out = [None] * 2\n    for i in range(2):\n        out[i] = make_part('s', 1, 1, 1, i, 0, 0)\n"
+            + "    res = None\n    if b:\n        res = out\n    else:\n        res = list(out)\n    return res\n")
     lib = compile_library(src, "ok.py")
-    assert {n: f.kind for n, f in lib.functions.items()} == {"g": "library", "stub": "library", "_one": "helper"}
+    assert {n: f.kind for n, f in lib.functions.items()} == {"g": "library", "stub": "library", "_one": "helper",
+                                                             "slots": "library"}
+    assert len(lib.call("slots", CF)) == 2
     assert not [d for d in lib.diagnostics if d.code.startswith("SD7")]
 
 
