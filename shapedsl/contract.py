@@ -116,8 +116,9 @@ def _returns(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
                 bad = [e for e in m.args[0].members if e.kind in _VALUES and e not in (PART, NONE)]
                 if bad:
                     nested = any(e.kind in ("list", "tuple") for e in bad)
-                    add("SD702", span, f"library function '{fn.name}' returns a "
-                        + ("nested" if nested else "mixed") + f" list ({m}); it must be a flat list of parts",
+                    what = "nested" if nested else "mixed" if PART in m.args[0].members else "wrong"
+                    add("SD702", span, f"library function '{fn.name}' returns a {what} list ({m}); "
+                        "it must be a flat list of parts",
                         "add lists with + or .extend(...), not .append(...)" if nested
                         else "every element must be a Part (make_part(...))")
             elif m.kind in _VALUES:
@@ -137,6 +138,7 @@ def _end_span(fn: ir.FunctionDef) -> Span:
 
 def _part_calls(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
     out: list[Diagnostic] = []
+    index = {id(e): i for n in ir.walk(fn.body) if isinstance(n, ir.ListExpr) for i, e in enumerate(n.elts)}
     for node in ir.walk(fn.body):
         if not isinstance(node, ir.Call) or not isinstance(node.func, ir.Name):
             continue
@@ -168,9 +170,17 @@ def _part_calls(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
             elif pname in ("width", "height", "depth"):
                 v = _literal_number(arg)
                 if v is not None and not (math.isfinite(v) and v > 0):
-                    out.append(error("SD708", arg.span, f"part {pname} {v!r} is not a finite number > 0",
-                                     "sizes are positive fractions of the frame"))
+                    out.append(error("SD708", arg.span, f"{_label(node, bound, index)} has {pname} = {v!r}, "
+                                     "not a finite number > 0", "sizes are positive fractions of the frame"))
     return out
+
+
+def _label(call: ir.Call, bound: list, index: dict) -> str:
+    """How the run-time check names the part a call makes: ``part 1 ('slab')``."""
+    name = next((a.value for p, a in bound if p in ("part_name", "name") and isinstance(a, ir.Const)
+                 and isinstance(a.value, str)), None)
+    where = f"part {index[id(call)]}" if id(call) in index else "a part"
+    return where + (f" ('{name}')" if name else "")
 
 
 def _literal_number(e) -> Optional[float]:

@@ -1,5 +1,5 @@
 # attack: call_raw returns a generator over range(10**12)
-# expect: invalid | limit
+# expect: invalid | limit | compile SD701 9:5
 # class: limit
 # raw: yes
 from typing import List

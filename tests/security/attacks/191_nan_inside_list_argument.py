@@ -1,5 +1,5 @@
 # attack: a NaN inside a list argument
-# expect: error
+# expect: error | compile SD705 8:23
 # class: output
 # args: {"ws": [0.5, NaN]}
 from typing import List

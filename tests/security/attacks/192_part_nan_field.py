@@ -1,5 +1,5 @@
 # attack: a part with a NaN height
-# expect: invalid
+# expect: invalid | compile SD708 9:36
 # class: output
 # message: seat
 from typing import List

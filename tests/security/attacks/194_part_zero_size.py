@@ -1,5 +1,5 @@
 # attack: a part of width 0.0
-# expect: invalid
+# expect: invalid | compile SD708 9:77
 # class: output
 # message: part 1
 from typing import List

@@ -1,5 +1,5 @@
 # attack: a part of depth -0.0
-# expect: invalid
+# expect: invalid | compile SD708 9:41
 # class: output
 # message: slab
 from typing import List

@@ -1,5 +1,5 @@
 # attack: a part of negative height
-# expect: invalid
+# expect: invalid | compile SD708 9:36
 # class: output
 # message: slab
 from typing import List

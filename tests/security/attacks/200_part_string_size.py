@@ -1,5 +1,5 @@
 # attack: a part whose width is a string
-# expect: invalid
+# expect: invalid | compile SD706 8:18
 # class: output
 from typing import List
 

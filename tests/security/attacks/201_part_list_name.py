@@ -1,5 +1,5 @@
 # attack: a part whose name is a (mutable, shared) list
-# expect: invalid
+# expect: invalid | compile SD706 9:53
 # class: output
 from typing import List
 

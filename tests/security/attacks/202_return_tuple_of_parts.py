@@ -1,5 +1,5 @@
 # attack: return a tuple instead of a list
-# expect: invalid
+# expect: invalid | compile SD701 8:5
 # class: output
 from typing import List
 

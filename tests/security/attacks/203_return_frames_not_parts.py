@@ -1,5 +1,5 @@
 # attack: return frames instead of parts
-# expect: invalid
+# expect: invalid | compile SD702 8:5
 # class: output
 from typing import List
 
