@@ -58,6 +58,14 @@ def legs(CF: CoordFrame, n: int = 4, style: str = "a") -> List[Part]:
     assert ft.of(ret.value) == list_of(PART)                 # any expression node has a type
 
 
+def test_infer_types_of_one_function_and_the_loaders_types():
+    from shapedsl.infer import infer_types
+    src = 'def f(CF: CoordFrame, n: int = 2) -> list:\n    return [make_part("a", CF.width, 1, 1, 0, 0, 0) for i in range(n)]\n'
+    fn = build_module(src, "x.py").module.functions["f"]
+    assert infer_types(fn).return_type == list_of(PART)     # without the module: globals unknown
+    assert compile_library(src).types.functions["f"].return_type == list_of(PART)
+
+
 _DOC = '''    """
     Description: a slab.
     Parts:
