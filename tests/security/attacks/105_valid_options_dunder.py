@@ -1,6 +1,5 @@
 # attack: a dunder expression in a doc-string's Valid options
-# expect: ok | compile SD405 | compile SD202
-# (doc-string problems never refuse a file: check reports SD405 at the entry; the entry is never evaluated)
+# expect: compile SD405 | compile SD202 | ok
 # class: static
 from typing import List
 
