@@ -398,7 +398,8 @@ class Library:
     def _plan(self, name: str):
         plan = self._plans.get(name, _NO_PLAN)
         if plan is _NO_PLAN:
-            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
+            info = self.functions.get(name)    # a rejected function has no fast lane: its call raises
+            plan = self._plans[name] = make_plan(self, name) if info is not None and not info.rejected else None
         return plan
 
     def _run_fast(self, name: str, cf, args, kwargs, seed, limits: Limits, trace=None):
