@@ -18,10 +18,13 @@ LABEL_FN = {"leg": "four_leg_base", "bar_stretcher": "four_leg_base", "back_fram
 
 
 def record(rid, shape_file, shift=0.0, groups=()):
+    """A PartNet-style record of a seed shape under a new id; ``shift`` widens the first part
+    (a move alone would be undone by normalisation)."""
     s = read_shape(shape_file)
     return {"id": rid, "category": s.category, "groups": list(groups),
-            "parts": [{"label": p.label, "center": [p.center[0] + shift, p.center[1], p.center[2]],
-                       "size": list(p.size)} for p in s.parts]}
+            "parts": [{"label": p.label, "center": list(p.center),
+                       "size": [p.size[0] + (shift if i == 0 else 0.0), p.size[1], p.size[2]]}
+                      for i, p in enumerate(s.parts)]}
 
 
 @pytest.fixture(scope="session")
@@ -62,7 +65,7 @@ def mini_seed(tmp_path_factory):
 
 @pytest.fixture
 def heldout(tmp_path):
-    """A JSONL of 4 usable held-out chairs, plus one seed id and one seed-group member that
+    """A JSONL of 4 usable held-out chairs (seed shapes, two of them altered, under new ids), plus one seed id and one seed-group member that
     must be left out."""
     recs = [record("held_2759", CHAIR / "shapes" / "chair_2759.json", 0.01),
             record("held_2248", CHAIR / "shapes" / "chair_2248.json", 0.0),
