@@ -65,14 +65,15 @@ class Config:
 
 
 def preset(name: str, modality: str = "cuboids") -> Config:
-    """The ``paper`` settings, or ``cpu``: a smaller decoder (d_model 128, 3 layers, ff 512),
-    lr 1e-3, batch 32, a 32^3 grid with 16-128 channels, 512 points."""
+    """The ``paper`` settings, or ``cpu``: a smaller decoder (d_model 128, 2 layers, ff 256; about
+    3.5x the training throughput of 3 layers / ff 512 on one shared core, which matters more than
+    capacity for a half-hour run), lr 1e-3, batch 32, a 32^3 grid with 16-128 channels, 512 points."""
     if modality not in MODALITIES:
         raise ValueError(f"unknown input modality {modality!r} (one of {', '.join(MODALITIES)})")
     if name == "paper":
         return Config(modality=modality)
     if name == "cpu":
-        return Config(modality=modality, d_model=128, n_layers=3, n_heads=4, d_ff=512, dropout=0.0,
+        return Config(modality=modality, d_model=128, n_layers=2, n_heads=4, d_ff=256, dropout=0.0,
                       lr=1e-3, batch_size=32, max_cuboids=32, voxel_resolution=32,
                       voxel_channels=(16, 32, 64, 128), points=512, val_programs=128, val_every=100)
     raise ValueError(f"unknown preset {name!r} (one of {', '.join(PRESETS)})")

@@ -180,9 +180,13 @@ def _worker(library_path: str, cfg_dict: dict, wid: int, q, stop, chunk: int) ->
     cfg = Config.from_dict(cfg_dict)
     gen = Generator(library_path, cfg)
     rng = np.random.default_rng([cfg.seed, 1000 + wid, os.getpid()])
-    while not stop.is_set():
+    parent = os.getppid()
+
+    def wanted() -> bool:       # a killed trainer never sets ``stop``: its workers end with it
+        return not stop.is_set() and os.getppid() == parent
+    while wanted():
         items = gen.many(chunk, rng)
-        while not stop.is_set():
+        while wanted():
             try:
                 q.put(items, timeout=0.5)
                 break
