@@ -171,7 +171,11 @@ class FunctionCompiler:
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
         if lib:
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {value}))")
+            # the value once (it may call functions), and the trace keeps its own copy of a
+            # returned list, so a caller's in-place ``+=`` cannot change the recorded parts
+            self.emit(f"_rv = {value}")
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, _list(_rv) if _type(_rv) is _list else _rv))")
+            value = "_rv"
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
