@@ -168,9 +168,11 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
         if lib:
-            # a shallow copy of a list, as the interpreter records: the caller may extend it in place
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, "
-                      f"_list({value}) if _type({value}) is _list else {value}))")
+            # the value once (it may call functions), and the trace keeps its own copy of a
+            # returned list, so a caller's in-place ``+=`` cannot change the recorded parts
+            self.emit(f"_rv = {value}")
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, _list(_rv) if _type(_rv) is _list else _rv))")
+            value = "_rv"
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
