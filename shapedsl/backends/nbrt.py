@@ -99,7 +99,7 @@ def py_fpow(a, b):
     b = float(b)
     if a == 0.0 and b < 0.0:
         raise ZeroDivisionError("0.0 cannot be raised to a negative power")
-    if a < 0.0 and b != math.floor(b) and not math.isinf(b):
+    if a < 0.0 and not math.isinf(b) and b != np.floor(b):
         raise ValueError("complex result of ** (the language has no complex numbers)")
     r = a ** b
     if math.isinf(r) and not math.isinf(a) and not math.isinf(b):
@@ -114,7 +114,7 @@ def py_mpow(a, b):
     b = float(b)
     if a == 0.0 and b < 0.0:
         raise ValueError("math domain error")
-    if a < 0.0 and b != math.floor(b) and not math.isinf(b):
+    if a < 0.0 and not math.isinf(b) and b != np.floor(b):
         raise ValueError("math domain error")
     r = a ** b
     if math.isinf(r) and not math.isinf(a) and not math.isinf(b):
@@ -129,17 +129,17 @@ def py_int(x):
         raise ValueError("cannot convert float NaN to integer")
     if math.isinf(x) or x >= 9.223372036854775807e18 or x < -9.223372036854775808e18:
         raise OverflowError("integer does not fit in 64 bits")
-    return np.int64(math.trunc(x))
+    return np.int64(np.trunc(x))
 
 
 @njit(cache=True)
 def py_floor(x):
-    return py_int(math.floor(x))
+    return py_int(np.floor(x))   # numba's math.floor returns an int64 (wrapping)
 
 
 @njit(cache=True)
 def py_ceil(x):
-    return py_int(math.ceil(x))
+    return py_int(np.ceil(x))
 
 
 @njit(cache=True)
@@ -147,7 +147,7 @@ def py_round(x):
     """round(float) -> int, half to even, like CPython."""
     if math.isnan(x) or math.isinf(x):
         raise ValueError("cannot round a non-finite float")
-    f = math.floor(x)
+    f = np.floor(x)
     d = x - f
     if d > 0.5:
         f += 1.0
@@ -157,30 +157,37 @@ def py_round(x):
     return py_int(f)
 
 
+# The overflow checks test the operands before the operation: LLVM treats signed overflow as
+# undefined, so a test of the wrapped result (``(a * b) // b != a``) may be folded away.
 @njit(cache=True)
 def iadd(a, b):
-    r = a + b
-    if (a >= 0) == (b >= 0) and (r >= 0) != (a >= 0):
+    if (b > 0 and a > INT_MAX - b) or (b < 0 and a < INT_MIN - b):
         raise OverflowError("integer result does not fit in 64 bits")
-    return r
+    return a + b
 
 
 @njit(cache=True)
 def isub(a, b):
-    r = a - b
-    if (a >= 0) != (b >= 0) and (r >= 0) != (a >= 0):
+    if (b < 0 and a > INT_MAX + b) or (b > 0 and a < INT_MIN + b):
         raise OverflowError("integer result does not fit in 64 bits")
-    return r
+    return a - b
 
 
 @njit(cache=True)
 def imul(a, b):
     if a == 0 or b == 0:
         return a * b
-    r = a * b
-    if r // b != a or (a == -1 and b == INT_MIN) or (b == -1 and a == INT_MIN):
-        raise OverflowError("integer result does not fit in 64 bits")
-    return r
+    if a == INT_MIN or b == INT_MIN:
+        if a != 1 and b != 1:
+            raise OverflowError("integer result does not fit in 64 bits")
+        return a * b
+    aa = -a if a < 0 else a
+    bb = -b if b < 0 else b
+    if aa > INT_MAX // bb:
+        # |a * b| >= 2**63: only -2**63 itself fits
+        if (a < 0) == (b < 0) or (bb & (bb - 1)) != 0 or aa != INT_MAX // bb + 1:
+            raise OverflowError("integer result does not fit in 64 bits")
+    return a * b
 
 
 @njit(cache=True)
@@ -228,18 +235,45 @@ def ineg(a):
 
 
 @njit(cache=True)
+def bound_read(flag, value):
+    """A local that some path leaves unbound: CPython's UnboundLocalError when it is."""
+    if not flag:
+        raise UnboundLocalError("local variable referenced before assignment")
+    return value
+
+
+@njit(cache=True)
 def check_range_step(step):
     if step == 0:
         raise ValueError("range() arg 3 must not be zero")
+    return step
+
+
+@njit(cache=True)
+def raise_type_index(seq):
+    """``seq[<float>]``: CPython's TypeError (typed as an item of seq for numba)."""
+    if len(seq) >= 0:
+        raise TypeError("indices must be integers, not float")
+    return seq[0]
 
 
 # ----------------------------------------------------------------- budget and parts
-# st = [steps, parts, step_limit, part_limit, redo]: the interpreter's accounting, kept exactly;
+# st = [steps, parts, step_limit, part_limit, redo, cells, list_limit, cell_limit]: the
+# interpreter's accounting, kept exactly (cells: only those of concatenations, see ``grow``);
 # redo != 0 marks an execution whose outcome only the reference interpreter can decide.
 @njit(cache=True)
 def redo(st):
     st[4] = 1
     raise RuntimeError("undecided: rerun on the reference interpreter")
+
+@njit(cache=True)
+def nx(x, st):
+    """A value of type "n" (CPython's type depends on the data) computed as a float: exact while
+    it is not -0.0 (no int is) and |x| < 2**53; otherwise only the interpreter can decide."""
+    if not abs(x) < 9007199254740992.0 or (x == 0.0 and math.copysign(1.0, x) < 0.0):
+        redo(st)
+    return x
+
 
 @njit(cache=True)
 def check_steps(st):
@@ -313,14 +347,28 @@ def plist_get(lst, i):
 
 
 @njit(cache=True)
-def plist_append(lst, p):
+def grow(n, st):
+    """A list about to hold n elements: the interpreter's list_length limit, and the cells that
+    concatenations allocate (past half the memory_cells limit only the interpreter can tell)."""
+    if n > st[6]:
+        raise RuntimeError("list_length")
+    st[5] += n + 1
+    if st[5] * 2 > st[7]:
+        redo(st)
+
+
+@njit(cache=True)
+def plist_append(lst, p, st):
+    if len(lst) >= st[6]:
+        raise RuntimeError("list_length")
     lst.append(p)
     return None
 
 
 @njit(cache=True)
-def plist_extend(lst, other):
+def plist_extend(lst, other, st):
     n = len(other)
+    grow(len(lst) + n, st)
     for k in range(n):
         lst.append(other[k])
 
@@ -328,14 +376,16 @@ def plist_extend(lst, other):
 @njit(cache=True)
 def plist_extend_charged(lst, other, st):
     st[0] += len(other)
-    plist_extend(lst, other)
+    plist_extend(lst, other, st)
     return None
 
 
 @njit(cache=True)
-def plist_concat(a, b):
+def plist_concat(a, b, st):
+    grow(len(a) + len(b), st)
     out = a.copy()
-    plist_extend(out, b)
+    for k in range(len(b)):
+        out.append(b[k])
     return out
 
 
@@ -357,6 +407,14 @@ def seq_sum(lst):
     total = 0
     for v in lst:
         total = total + v
+    return total
+
+
+@njit(cache=True)
+def seq_sum_int(lst):
+    total = np.int64(0)
+    for v in lst:
+        total = iadd(total, np.int64(v))
     return total
 
 
@@ -392,14 +450,16 @@ def seq_reversed(lst):
 
 # ----------------------------------------------------------------- batch plumbing (shared)
 @njit(cache=True)
-def batch_buffers(e, step_limit, part_limit):
+def batch_buffers(e, step_limit, part_limit, list_limit, cell_limit):
     offsets = np.zeros(e + 1, dtype=np.int64)
     status = np.zeros(e, dtype=np.int8)
     buf = np.empty((max(16, e * 8), 6))
     out = np.empty((part_limit, 6))
-    st = np.zeros(5, dtype=np.int64)
+    st = np.zeros(8, dtype=np.int64)
     st[2] = step_limit
     st[3] = part_limit
+    st[6] = list_limit
+    st[7] = cell_limit
     return offsets, status, buf, out, st
 
 

@@ -16,6 +16,7 @@ from typing import Optional
 from shapedsl import ir
 from shapedsl.ir import Scope
 from shapedsl.ops import Op
+from shapedsl.backends.bound import maybe_unbound
 from shapedsl.backends.numba_expr import ExprGen
 from shapedsl.backends.numba_types import (EMPTY, Unsupported, _dict_type, _lit, _Scope, convert, elem_of, join,
                                           nbtype)
@@ -36,6 +37,7 @@ class Module:
         self.plists: dict = {}
         self.typenames: dict[str, str] = {}
         self.dicts: dict[int, str] = {}
+        self.helpers: dict = {}
 
     def fresh(self, stem: str) -> str:
         self.counter += 1
@@ -53,6 +55,13 @@ class Module:
             self.typenames[expr] = f"TY{len(self.typenames)}"
             self.chunks.insert(0, f"{self.typenames[expr]} = {expr}\n")
         return self.typenames[expr]
+
+    def helper(self, key, source: str) -> str:
+        """A generated helper, emitted once per key; ``source`` has a ``{name}`` slot."""
+        if key not in self.helpers:
+            self.helpers[key] = self.fresh("hlp")
+            self.chunks.append(source.replace("{name}", self.helpers[key]))
+        return self.helpers[key]
 
     def seqlist(self, n: int, elem) -> str:
         key = (n, elem)
@@ -126,6 +135,9 @@ class FunctionGen(ExprGen):
         self.final = False
         self.counter = 0
         self.conditional = 0          # > 0 while emitting code that may not run (a branch)
+        # locals some read may find unbound: each gets a flag, set by every assignment and
+        # tested by every read, so such a read raises UnboundLocalError as CPython's does
+        self.unsafe = maybe_unbound(defn)
 
     def fresh(self, stem: str) -> str:
         # names local to this function: the same in every inference pass, so types settle
@@ -165,7 +177,44 @@ class FunctionGen(ExprGen):
         self.scopes = ([_Scope("f", {n: f"f_{k}" for k, n in enumerate(self.free)})] if self.free else []) + \
             [self._func_scope()]
         self.emit("st[0] += 1")                 # the interpreter charges one step per call
+        if self.final:
+            self._unbound_flags()
         self.block(self.defn.body)
+
+    def _unbound_flags(self) -> None:
+        """Give every maybe-unbound local a typed placeholder (numba has no unbound state:
+        reading a variable one branch never set reads stale memory) and a cleared flag."""
+        scope = self.scopes[self._fn_index()]
+        for name in sorted(self.unsafe):
+            t = self.types.get(f"v:{name}")
+            if t is None:
+                continue                        # never assigned in translated code: reads decline
+            ident, _ = self.local(ir.Name(name, self.defn.span, Scope.LOCAL, 0))
+            self.emit(f"{ident} = {self.placeholder(t, name)}")
+            self.emit(f"ub_{ident} = False")
+
+    def placeholder(self, t, name: str) -> str:
+        if t in ("i", "E", "S", "FS"):
+            return "np.int64(0)"
+        if t in ("f", "n"):
+            return "0.0"
+        if t == "b":
+            return "False"
+        if t in ("P", "F"):
+            return "(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)"
+        if t in ("L", EMPTY):
+            return "List.empty_list(PART_T)"
+        if isinstance(t, tuple) and t[0] == "A":
+            return f"List.empty_list({self.mod.nbtype(t[1])})"
+        if isinstance(t, tuple) and t[0] == "T":
+            return "(" + "".join(self.placeholder(x, name) + ", " for x in t[1]) + ")"
+        raise Unsupported(f"'{name}' may be read unbound and holds a {t}")
+
+    def unbound_guard(self, node: ir.Name, ident: str, key: str) -> str:
+        """The read of a local: checked where it may be unbound."""
+        if key == f"v:{node.id}" and node.id in self.unsafe and self.final:
+            return f"bound_read(ub_{ident}, {ident})"
+        return ident
 
     def _func_scope(self) -> _Scope:
         sc = _Scope("v")
@@ -201,6 +250,8 @@ class FunctionGen(ExprGen):
             raise Unsupported("nested function with comprehensions or nested functions", st.span)
         if len(self.scopes) != (2 if self.free else 1):
             raise Unsupported("function defined inside a nested function", st.span)
+        if st.name in self.unsafe:
+            raise Unsupported(f"nested function '{st.name}' may be called before its definition", st.span)
         self.nested_defs[st.name] = st
         _, key = self.local(ir.Name(st.name, st.span, Scope.LOCAL, 0))
         self.types[key] = join(self.types.get(key), ("FN", st.name))
@@ -292,6 +343,8 @@ class FunctionGen(ExprGen):
         if t == EMPTY:
             code = "List.empty_list(PART_T)" if vt in ("L", EMPTY) else f"List.empty_list({self.mod.nbtype(vt[1])})"
         self.emit(f"{ident} = {convert(code, t, vt)}")
+        if key == f"v:{target.id}" and target.id in self.unsafe:
+            self.emit(f"ub_{ident} = True")
 
     def local(self, node: ir.Name) -> tuple[str, str]:
         scope = self.scopes[-1 - node.depth]
@@ -309,7 +362,7 @@ class FunctionGen(ExprGen):
             merged = join(ct, t)
             _, key = self.local(st.target)
             self.types[key] = join(self.types.get(key), merged)
-            self.emit(f"plist_extend({cur}, {code})")      # `a += b` extends a in place
+            self.emit(f"plist_extend({cur}, {code}, st)")      # `a += b` extends a in place
             return
         res, rt = self.binop(st.op, cur, ct, code, t, st.span)
         self.store(st.target, res, rt)
@@ -356,7 +409,7 @@ class FunctionGen(ExprGen):
             if it.func.id == "range":
                 args = self._range_args(it, span)
                 if len(args) == 3:
-                    self.emit(f"check_range_step({args[2]})")
+                    args[2] = f"check_range_step({args[2]})"    # evaluated once, checked after
                 return f"range({', '.join(args)})", "i"
             if it.func.id == "enumerate" and len(it.args) == 1:
                 code, et = self.iteration(it.args[0], span)

@@ -9,6 +9,7 @@ returns ragged results as CSR arrays: ``parts[offsets[k]:offsets[k+1]]`` for exe
 """
 from __future__ import annotations
 
+import functools
 import hashlib
 import importlib.util
 import os
@@ -60,7 +61,7 @@ def run1(cf, {params}st, out):
 def batch(frames, pf, pi, step_limit, part_limit):
     g_n = frames.shape[0]
     n = max(pf.shape[0], pi.shape[0])
-    offsets, status, buf, out, st = batch_buffers(g_n * n, step_limit, part_limit)
+    offsets, status, buf, out, st = batch_buffers(g_n * n, step_limit, part_limit, {list_limit}, {cell_limit})
     pos = 0
     for g in range(g_n):
         cf = (frames[g, 0], frames[g, 1], frames[g, 2], frames[g, 3], frames[g, 4], frames[g, 5])
@@ -68,10 +69,19 @@ def batch(frames, pf, pi, step_limit, part_limit):
             st[0] = 0
             st[1] = 0
             st[4] = 0
+            st[5] = 0
             m = run1(cf, {args}st, out)
             buf, pos = batch_store(g * n + k, m, out, buf, pos, offsets, status)
     return buf[:pos].copy(), offsets, status
 """
+
+
+@functools.lru_cache(maxsize=None)
+def _runtime_digest() -> str:
+    """The run-time helpers' source: numba's cache of a generated module does not notice when
+    a helper it inlined changes, so a changed ``nbrt`` must give every module a new name."""
+    from shapedsl.backends import nbrt
+    return hashlib.sha256(Path(nbrt.__file__).read_bytes()).hexdigest()[:16]
 
 
 def cache_dir() -> Path:
@@ -144,7 +154,7 @@ def generate_source(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEF
             args.append(f"pi[k, {ii}]")
             ii += 1
     src = _HEADER.format(name=name) + "\n\n" + "\n\n".join(mod.chunks) + _BATCH.format(
-        entry=entry, params="".join(p + ", " for p in params), args="".join(a + ", " for a in args))
+        list_limit=limits.list_length, cell_limit=limits.memory_cells, entry=entry, params="".join(p + ", " for p in params), args="".join(a + ", " for a in args))
     return src, dict(mod.enum)
 
 
@@ -159,7 +169,7 @@ def compile_batch(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAU
     if limits.int_bits != 64:
         raise Unsupported(f"int_bits={limits.int_bits}: the generated code checks int64 overflow only")
     src, enum = generate_source(lib, name, kinds, limits, strings)
-    digest = hashlib.sha256((CODEGEN_VERSION + src).encode()).hexdigest()[:24]
+    digest = hashlib.sha256((CODEGEN_VERSION + _runtime_digest() + src).encode()).hexdigest()[:24]
     path = cache_dir() / f"sd_{digest}.py"
     if not path.exists() and worth is not None and not worth():
         raise NotWorthCompiling("the interpreter is faster than compiling this workload")

@@ -22,6 +22,9 @@ _MATH_CONST = {"pi": "math.pi", "e": "math.e", "tau": "math.tau", "inf": "math.i
 _INT_SPEC = re.compile(r"^(.?[<>^=])?[+\- ]?#?0?\d*[,_]?[bdoxXneEfFgG%]?$")
 _FLOAT_SPEC = re.compile(r"^(.?[<>^=])?[+\- ]?#?0?\d*[,_]?(\.\d+)?[eEfFgG%]?$")
 _STR_SPEC = re.compile(r"^(.?[<>^])?\d*s?$")
+# on type "n" (an int or a float, carried as a float) these may give what no int gives (-0.0, or
+# an int past 2**53); ``nx`` sends such an execution to the reference interpreter
+_N_GUARDED = (Op.ADD, Op.SUB, Op.MUL, Op.FLOORDIV, Op.MOD, Op.POW)
 
 
 
@@ -76,7 +79,7 @@ class ExprGen:
                 if self.final:
                     raise Unsupported(f"'{node.id}' may be used before it is assigned", node.span)
                 return ident, "i"               # provisional, until inference settles
-            return ident, t
+            return self.unbound_guard(node, ident, key), t
         if node.scope is Scope.GLOBAL:
             value = self.mod.lib.state.globals.get(node.id)
             if type(value) in (int, float, bool):
@@ -96,9 +99,12 @@ class ExprGen:
         a, at = self.expr(node.left)
         b, bt = self.expr(node.right)
         if node.op is Op.ADD and at in ("L", EMPTY) and bt in ("L", EMPTY):
-            return f"plist_concat({a}, {b})", "L"
+            return f"plist_concat({a}, {b}, st)", "L"
         if node.op is Op.ADD and isinstance(at, tuple) and at == bt and at[0] == "A":
-            return f"plist_concat({a}, {b})", at
+            return f"plist_concat({a}, {b}, st)", at
+        if node.op is Op.POW and at in ("i", "b") and bt in ("i", "b") and isinstance(node.right, ir.Const) \
+                and node.right.value >= 0:
+            return f"ipow({conv(a, at, 'i')}, {conv(b, bt, 'i')})", "i"
         return self.binop(node.op, a, at, b, bt, node.span)
 
     def binop(self, op: Op, a, at, b, bt, span) -> tuple[str, str]:
@@ -107,11 +113,15 @@ class ExprGen:
         nb_int, nb_float = NB_OPS[op]
         if at in ("i", "b") and bt in ("i", "b"):
             code = nb_int.format(conv(a, at, "i"), conv(b, bt, "i"))
-            return code, INT_RESULT.get(op, "i")
+            rt = INT_RESULT.get(op, "i")
+            return (f"nx({code}, st)" if rt == "n" else code), rt
         rt = "f" if "f" in (at, bt) else "n"
         a = conv(a, at, "f") if at in ("i", "b") else a
         b = conv(b, bt, "f") if bt in ("i", "b") else b
-        return nb_float.format(a, b), ("f" if op is Op.DIV else rt)
+        code = nb_float.format(a, b)
+        if rt == "n" and op in _N_GUARDED:
+            code = f"nx({code}, st)"
+        return code, ("f" if op is Op.DIV else rt)
 
     def e_UnaryOp(self, node):
         if node.op is Op.NOT:
@@ -122,20 +132,25 @@ class ExprGen:
         nb_int, nb_float = NB_OPS[node.op]
         if t in ("i", "b"):
             return nb_int.format(conv(code, t, "i")), "i"
-        return nb_float.format(code), t
+        code = nb_float.format(code)
+        return (f"nx({code}, st)" if t == "n" and node.op is Op.NEG else code), t
 
     def e_Compare(self, node):
         parts = []
         left, lt = self.expr(node.left)
-        for op, comp in zip(node.ops, node.comparators):
-            if op in (Op.IN, Op.NOT_IN):
-                if not isinstance(comp, (ir.TupleExpr, ir.ListExpr)):
-                    raise Unsupported("'in' other than membership in a literal tuple", node.span)
-                alts = [self._eq(left, lt, *self.expr(e), node.span) for e in comp.elts] or ["False"]
-                test = "(" + " or ".join(alts) + ")"
-                parts.append(test if op is Op.IN else f"(not {test})")
-                continue
-            right, rt = self.expr(comp)
+        for k, (op, comp) in enumerate(zip(node.ops, node.comparators)):
+            # a later operand of a chain runs only when the comparisons before it hold
+            self.conditional += k > 0
+            try:
+                if op in (Op.IN, Op.NOT_IN):
+                    if len(node.ops) > 1:
+                        raise Unsupported("'in' inside a chained comparison", node.span)
+                    test = self._membership(left, lt, comp, node.span)
+                    parts.append(test if op is Op.IN else f"(not {test})")
+                    continue
+                right, rt = self.expr(comp)
+            finally:
+                self.conditional -= k > 0
             if op in (Op.EQ, Op.NE):
                 eq = self._eq(left, lt, right, rt, node.span)
                 parts.append(eq if op is Op.EQ else f"(not {eq})")
@@ -147,6 +162,26 @@ class ExprGen:
         if len(node.ops) > 1 and not all(isinstance(c, (ir.Name, ir.Const)) for c in node.comparators[:-1]):
             raise Unsupported("chained comparison with a computed middle operand", node.span)
         return "(" + " and ".join(parts) + ")", "b"
+
+    def _membership(self, x, xt, seq, span) -> str:
+        """``x in (a, b, ...)``: x first, then every element (CPython builds the tuple before
+        it looks), then the comparisons; the interpreter charges a step per element walked."""
+        if not isinstance(seq, (ir.TupleExpr, ir.ListExpr)):
+            raise Unsupported("'in' other than membership in a literal tuple", span)
+        if xt not in NUM and xt not in ("S", "E"):
+            raise Unsupported(f"'in' of a {xt}", span)
+        elts = [self.expr(e) for e in seq.elts]
+        tests = []
+        for k, (_, et) in enumerate(elts):
+            if et not in NUM and et not in ("S", "E"):
+                raise Unsupported(f"'in' a sequence holding {et}", span)
+            tests.append(self._eq("x", xt, f"t[{k}]", et, span))
+        name = self.mod.helper(("in", tuple(tests), xt in NUM),
+                               "@njit(cache=True)\ndef {name}(x, t, st):\n" +
+                               ("    if x != x:\n        redo(st)\n" if xt in NUM else "") +
+                               f"    return {' or '.join(tests) or 'False'}\n")
+        items = "(" + "".join(c + ", " for c, _ in elts) + ")"
+        return f"chg({name}({x}, {items}, st), st, {len(elts)})"
 
     def _eq(self, a, at, b, bt, span) -> str:
         if at in NUM and bt in NUM:
@@ -211,7 +246,11 @@ class ExprGen:
                 return f"{code}[{k}]", t[1][k]
             if elem_of(t) is not None and kt in ("i", "b"):
                 return f"tup_get({code}, {conv(key, kt, 'i')})", elem_of(t)
-        if t.startswith("D:") and kt in ("E", "S", "i"):
+        if isinstance(t, tuple) and t[0] in ("A", "T") and kt == "f":
+            if elem_of(t) is None:
+                raise Unsupported(f"subscript of {t} by a float", node.span)
+            return f"raise_type_index({code})", elem_of(t)
+        if isinstance(t, str) and t.startswith("D:") and kt in ("E", "S", "i"):
             return f"{code}({key})", t[2:]
         raise Unsupported(f"subscript of {t} by {kt}", node.span)
 
@@ -250,7 +289,7 @@ class ExprGen:
                  (t in ("E", "S") and _STR_SPEC.match(spec)) or (part.conversion and not spec)
             if not ok or not _pure(part.value):
                 raise Unsupported("f-string field that may raise", part.span)
-        return "0", "S"
+        return "0", "FS"        # its text is not computed: usable only as a part name
 
     def e_Comprehension(self, node):
         if node.kind is not ir.CompKind.LIST:
@@ -413,7 +452,7 @@ class ExprGen:
         if isinstance(node, ir.Const) and (node.value is None or isinstance(node.value, str)):
             return
         _, t = self.expr(node)
-        if t not in ("S", "E"):
+        if t not in ("S", "E", "FS"):
             raise Unsupported("part name that is not a string", call.span)
 
     def _builtin(self, node, name: str) -> tuple[str, str]:
@@ -454,7 +493,9 @@ class ExprGen:
             if name == "sum" and sys.version_info >= (3, 12) and et != "i":
                 raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", node.span)
             rt = ("i" if et in ("i", "b") else et) if name == "sum" else et
-            return f"chg(seq_{name}({c}), st, len({c}))", rt
+            fn = "seq_sum_int" if name == "sum" and rt == "i" else f"seq_{name}"     # int sums are checked
+            code = f"chg({fn}({c}), st, len({c}))"
+            return (f"nx({code}, st)" if rt == "n" else code), rt
         if t not in NUM:
             raise Unsupported(f"{name}() of {t}", node.span)
         if name == "abs":
@@ -498,7 +539,7 @@ class ExprGen:
             if isinstance(recv, ir.Name) and recv.scope is Scope.LOCAL:
                 _, key = self.local(recv)
                 self.types[key] = join(self.types.get(key), merged)
-            return f"plist_append({code}, {convert(pc, pt, elem_of(merged))})", "N"
+            return f"plist_append({code}, {convert(pc, pt, elem_of(merged))}, st)", "N"
         if t == "L" and f.attr == "extend" and len(node.args) == 1 and not node.keywords:
             oc, ot = self.expr(node.args[0])
             if ot not in ("L", EMPTY):
@@ -528,6 +569,8 @@ class ExprGen:
                 if self.final:
                     raise Unsupported(f"'{name}' may be read before it is assigned", node.span)
                 ftype = "i"
+            if name in self.unsafe:
+                raise Unsupported(f"nested function '{f.id}' reads '{name}', which may be unbound", node.span)
             if name not in fscope.names:
                 fscope.names[name] = f"{fscope.prefix}_{len(fscope.names)}"
             freecodes.append(fscope.names[name])

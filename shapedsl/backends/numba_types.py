@@ -35,6 +35,8 @@ def join(a, b):
 def conv(code: str, src, dst) -> str:
     if src == dst or src == EMPTY:
         return code
+    if dst == "n" and src == "i":
+        return f"nx(float({code}), st)"          # an int past 2**53 is not exact as a float
     if dst == "n" or dst == "f":
         return f"float({code})"
     if dst == "i" and src == "b":
@@ -70,7 +72,7 @@ def nbtype(t) -> str:
     """The numba type of a value of codegen type t (for empty typed lists)."""
     if t == "P":
         return "PART_T"
-    if t in ("i", "S", "E"):
+    if t in ("i", "S", "E", "FS"):
         return "types.int64"
     if t == "b":
         return "types.boolean"
