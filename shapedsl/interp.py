@@ -294,7 +294,7 @@ class Interpreter:
 
     def _inplace(self, op: Op, current, value, span: Span):
         if type(current) is list and op is Op.ADD and not isinstance(value, (list, tuple, str, range, dict)):
-            value = list(B.iterate(self, value))
+            return self._extend_lazily(current, value, span)
         try:
             result = apply(op, (current, value), self.limits, inplace=True)
         except _PY_ERRORS as exc:
@@ -302,6 +302,23 @@ class Interpreter:
         if type(result) in _ALLOCATED:
             self.alloc(value if result is current else result)     # `lst += x` grows by len(x)
         return result
+
+    def _extend_lazily(self, current: list, value, span: Span) -> list:
+        """``lst += iterable`` as CPython's list.extend: item by item, so a generator over lst
+        itself sees what it adds (CPython never ends; here the list or step limit stops it), and
+        a non-iterable raises TypeError at the statement."""
+        try:
+            for item in B.iterate(self, value):
+                if len(current) >= self.limits.list_length:
+                    raise LimitExceeded("list_length", f"list longer than {self.limits.list_length} elements")
+                current.append(item)
+                self.cells += 1
+        except _PY_ERRORS as exc:
+            raise _pyerr(exc, span) from None
+        self.alloc(None)
+        if self.cells > self.limits.memory_cells:
+            raise LimitExceeded("memory_cells", f"more than {self.limits.memory_cells} cells allocated in one call")
+        return current
 
     def s_ExprStmt(self, st: ir.ExprStmt):
         self.eval(st.value)

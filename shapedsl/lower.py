@@ -83,6 +83,7 @@ class Lowerer(ExprLowerer):
         stmts = list(_flatten(tree.children))
         lib_imports = []
         self._prepass(stmts)
+        read = _global_reads(stmts)
         functions: dict[str, ir.FunctionDef] = {}
         constants: list[ir.Assign] = []
         for idx, st in enumerate(stmts):
@@ -108,7 +109,9 @@ class Lowerer(ExprLowerer):
                         self._scan_unrun(st)
                     else:
                         raise self.unsupported(st, "class definition", "write helper functions instead of classes")
-                elif kind in ("assign", "annassign") and not self._calls_user(st):
+                elif kind in ("assign", "annassign") and (not self._calls_user(st) or self._is_read(st, read)):
+                    # a call of a user function defines a constant when something reads the
+                    # name (``BASE = _h(0.3)``); otherwise it is an example call, not run
                     constants.extend(self._module_assign(st))
                 elif kind in ("assign", "annassign", "expr_stmt", "if_stmt", "for_stmt", "while_stmt", "augassign"):
                     if kind == "expr_stmt" and _is_string(st):
@@ -181,6 +184,12 @@ class Lowerer(ExprLowerer):
                         bound = str(dn.children[1] or module)
                         self.globals.add(bound)
                         self.facades[bound] = module
+
+    @staticmethod
+    def _is_read(st, read: dict) -> bool:
+        targets = st.children[:-1] if st.data == "assign" else st.children[:1]
+        names = {normalize_name(str(t)) for target in targets for t in _target_names(target)}
+        return any(read.get(n, set()) - {id(st)} for n in names)
 
     def _calls_user(self, st) -> bool:
         value = st.children[-1] if st.data == "assign" else st.children[2]
@@ -564,3 +573,47 @@ def lower_module(tree: Tree, filename: str, source: str, limits: Limits = DEFAUL
     except RecursionError:
         raise CompileError.from_diagnostics([error("SD005", Span.unknown(filename), "nesting too deep")])
     return module, low.diags
+
+
+def _var_names(tree) -> set[str]:
+    return {normalize_name(str(v.children[0])) for v in tree.iter_subtrees() if v.data == "var"}
+
+
+def _bound_in(fn: Tree) -> set[str]:
+    """Names a function (or a function nested in it) binds: its locals in CPython's rule."""
+    out: set[str] = set()
+    for sub in fn.iter_subtrees():
+        if sub.data == "assign":
+            targets = sub.children[:-1]
+        elif sub.data in ("annassign", "augassign", "for_stmt", "comp_for"):
+            targets = sub.children[:1]
+        elif sub.data == "paramvalue":
+            out.add(normalize_name(str(sub.children[0])))
+            continue
+        elif sub.data == "funcdef" and sub is not fn:
+            out.add(normalize_name(str(sub.children[0])))
+            continue
+        else:
+            continue
+        out |= {normalize_name(str(t)) for target in targets if isinstance(target, Tree)
+                for t in _target_names(target)}
+    return out
+
+
+def _global_reads(stmts) -> dict[str, set[int]]:
+    """Module names read as globals -> the statements (ids) reading them: function bodies (names
+    they do not bind) and module-level assignments' values."""
+    reads: dict[str, set[int]] = {}
+    for st in stmts:
+        if not isinstance(st, Tree):
+            continue
+        if st.data == "funcdef":
+            names = _var_names(st) - _bound_in(st)
+        elif st.data in ("assign", "annassign"):
+            value = st.children[-1] if st.data == "assign" else st.children[2]
+            names = _var_names(value) if isinstance(value, Tree) else set()
+        else:
+            continue
+        for n in names:
+            reads.setdefault(n, set()).add(id(st))
+    return reads

@@ -409,6 +409,10 @@ class ExprLowerer:
             sym = " ".join(str(t) for t in items[i].children)
             ops.append(COMPARE_SYMBOLS[sym])
             comps.append(self.expr(items[i + 1]))
+            if sym in ("is", "is not") and not (_singleton(comps[-1]) or _singleton(comps[-2] if i > 1 else left)):
+                # whether equal numbers or strings are one object is CPython's implementation detail
+                raise self.unsupported(items[i], f"'{sym}' between values other than None, True or False",
+                                       "compare values with == or !=")
         return ir.Compare(left, tuple(ops), tuple(comps), self.span(node))
 
     def _e_and_test(self, node):
@@ -423,6 +427,10 @@ class ExprLowerer:
 
 
 # ---------------------------------------------------------------- tree utilities
+def _singleton(node) -> bool:
+    return isinstance(node, ir.Const) and (node.value is None or type(node.value) is bool)
+
+
 def _no_commas(children):
     return [c for c in children if not (isinstance(c, Token) and c.type == "COMMA")]
 
