@@ -160,6 +160,95 @@ def py_round(x):
 # The overflow checks test the operands before the operation: LLVM treats signed overflow as
 # undefined, so a test of the wrapped result (``(a * b) // b != a``) may be folded away.
 @njit(cache=True)
+def py_round_digits(x, scale, st):
+    """round(float, n) with scale = 10.0 ** n: CPython rounds the exact decimal value of x.
+    Where y = x * scale is clearly off a tie (by more than its rounding error), the rounded
+    integer k is certain and k / scale is CPython's correctly rounded result."""
+    if not math.isfinite(x):
+        return x
+    y = x * scale
+    if not abs(y) < 4503599627370496.0:
+        redo(st)
+    k = np.floor(y)
+    frac = y - k                        # exact for |y| < 2**52
+    if abs(frac - 0.5) <= 4.0 * np.spacing(abs(y)) + 1e-300:
+        redo(st)
+    if frac > 0.5:
+        k += 1.0
+    r = k / scale
+    return math.copysign(0.0, x) if r == 0.0 else r
+
+
+@njit(cache=True)
+def _dl_mul(x, y):
+    # Dekker's exact product via Veltkamp splitting, as CPython's mathmodule.c
+    t = x * 134217729.0
+    xh = t - (t - x)
+    xl = x - xh
+    t = y * 134217729.0
+    yh = t - (t - y)
+    yl = y - yh
+    p = xh * yh
+    q = xh * yl + xl * yh
+    z = p + q
+    return z, p - z + q + xl * yl
+
+
+@njit(cache=True)
+def py_hypot(a, b, st):
+    """math.hypot(a, b) as CPython's vector_norm computes it (not libm's hypot); below the
+    normal range only the interpreter is exact."""
+    a = abs(a)
+    b = abs(b)
+    mx = a if a > b else b
+    if math.isinf(a) or math.isinf(b):
+        return math.inf
+    if math.isnan(a) or math.isnan(b):
+        return math.nan
+    if mx == 0.0:
+        return mx
+    m, e = math.frexp(mx)
+    if e < -1021:
+        redo(st)
+    scale = math.ldexp(1.0, -e)
+    csum = 1.0
+    frac1 = 0.0
+    frac2 = 0.0
+    for x in (a, b):
+        x = x * scale
+        hi, lo = _dl_mul(x, x)
+        s = csum + hi
+        frac2 += (csum - s) + hi
+        csum = s
+        frac1 += lo
+    h = math.sqrt(csum - 1.0 + (frac1 + frac2))
+    hi, lo = _dl_mul(-h, h)
+    s = csum + hi
+    frac2 += (csum - s) + hi
+    csum = s
+    frac1 += lo
+    x = csum - 1.0 + (frac1 + frac2)
+    h += x / (2.0 * h)
+    return h / scale
+
+
+@njit(cache=True)
+def drop(fields):
+    return np.int64(0)
+
+
+@njit(cache=True)
+def first(a, b):
+    """Both arguments evaluated (left to right), the first kept."""
+    return a
+
+
+@njit(cache=True)
+def second(a, b):
+    return b
+
+
+@njit(cache=True)
 def iadd(a, b):
     if (b > 0 and a > INT_MAX - b) or (b < 0 and a < INT_MIN - b):
         raise OverflowError("integer result does not fit in 64 bits")
@@ -387,6 +476,22 @@ def plist_concat(a, b, st):
     for k in range(len(b)):
         out.append(b[k])
     return out
+
+
+@njit(cache=True)
+def plist_slice(lst, lo, has_lo, hi, has_hi, st):
+    n = len(lst)
+    a = 0
+    b = n
+    if has_lo:
+        a = min(max(lo + n if lo < 0 else lo, 0), n)
+    if has_hi:
+        b = min(max(hi + n if hi < 0 else hi, 0), n)
+    if b < a:
+        b = a
+    grow(b - a, st)
+    st[0] += b - a
+    return lst[a:b]
 
 
 @njit(cache=True)

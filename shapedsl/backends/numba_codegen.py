@@ -19,7 +19,7 @@ from shapedsl.ops import Op
 from shapedsl.backends.bound import maybe_unbound
 from shapedsl.backends.numba_expr import ExprGen
 from shapedsl.backends.numba_types import (EMPTY, Unsupported, _dict_type, _lit, _Scope, convert, elem_of, join,
-                                          nbtype)
+                                          join_elem, nbtype)
 
 __all__ = ["Module", "FunctionGen", "Unsupported"]
 
@@ -85,6 +85,11 @@ class Module:
             kc = str(self.enum_index(k)) if isinstance(k, str) else repr(k)
             lines.append(f"    if k == {kc}:\n        return {_lit(v)}")
         lines.append("    raise KeyError()")
+        lines.append(f"\n\n@njit(cache=True)\ndef {name}_get(k, default):")
+        for k, v in value.items():
+            kc = str(self.enum_index(k)) if isinstance(k, str) else repr(k)
+            lines.append(f"    if k == {kc}:\n        return {_lit(v)}")
+        lines.append("    return default")
         self.chunks.append("\n".join(lines) + "\n")
         self.dicts[key] = name
         return name, vtype
@@ -422,6 +427,14 @@ class FunctionGen(ExprGen):
                 if elem_of(t) is None:
                     raise Unsupported(f"reversed() of {t}", span)
                 return f"seq_reversed({code})", elem_of(t)
+        if isinstance(it, (ir.ListExpr, ir.TupleExpr)) and it.elts:
+            # a literal iterated at once cannot be aliased: a tuple, not a typed list (faster)
+            codes = [self.expr(e) for e in it.elts]
+            et = None
+            for _, t in codes:
+                et = join_elem(et, t)
+            if et in ("P", "S", "E", "FS") or et in ("i", "f", "n", "b") or isinstance(et, tuple) and et[0] == "T":
+                return "(" + "".join(convert(c, t, et) + ", " for c, t in codes) + ")", et
         code, t = self.expr(it)
         et = elem_of(t)
         if et is None:

@@ -47,7 +47,7 @@ class ExprGen:
         code, t = self.expr(node)
         if t in NUM:
             return f"({code} != 0)"
-        if t == "L":
+        if t == "L" or isinstance(t, tuple) and t[0] == "A":
             return f"(len({code}) != 0)"
         if t == "E":
             raise Unsupported("truth value of a string", node.span)
@@ -233,6 +233,8 @@ class ExprGen:
 
     def e_Subscript(self, node):
         code, t = self.expr(node.value)
+        if isinstance(node.index, ir.Slice):
+            return self._slice(node, code, t)
         key, kt = self.expr(node.index)
         if (t == "L" or isinstance(t, tuple) and t[0] == "A" and t[1] is not None) and kt in ("i", "b"):
             return f"plist_get({code}, {conv(key, kt, 'i')})", elem_of(t)
@@ -253,6 +255,22 @@ class ExprGen:
         if isinstance(t, str) and t.startswith("D:") and kt in ("E", "S", "i"):
             return f"{code}({key})", t[2:]
         raise Unsupported(f"subscript of {t} by {kt}", node.span)
+
+    def _slice(self, node, code, t) -> tuple[str, str]:
+        """lst[lo:hi] of a list (CPython's clamping; a step per item, as the interpreter)."""
+        sl = node.index
+        if not (t == "L" or isinstance(t, tuple) and t[0] == "A" and t[1] is not None) or sl.step is not None:
+            raise Unsupported(f"slice of {t}", node.span)
+        bounds = []
+        for b in (sl.lower, sl.upper):
+            if b is None:
+                bounds += ["0", "False"]
+                continue
+            bc, bt = self.expr(b)
+            if bt not in ("i", "b"):
+                raise Unsupported(f"slice bound of {bt}", node.span)
+            bounds += [conv(bc, bt, "i"), "True"]
+        return f"plist_slice({code}, {', '.join(bounds)}, st)", t
 
     def e_ListExpr(self, node):
         if not node.elts:
@@ -279,6 +297,7 @@ class ExprGen:
         return name, "D:" + vt
 
     def e_FString(self, node):
+        fields = []
         for part in node.parts:
             if isinstance(part, str):
                 continue
@@ -287,9 +306,12 @@ class ExprGen:
             ok = (t in ("i", "b") and _INT_SPEC.match(spec)) or (t == "f" and _FLOAT_SPEC.match(spec)) or \
                  (t == "n" and _FLOAT_SPEC.match(spec) and not spec.endswith(("d", "b", "o", "x", "X"))) or \
                  (t in ("E", "S") and _STR_SPEC.match(spec)) or (part.conversion and not spec)
-            if not ok or not _pure(part.value):
-                raise Unsupported("f-string field that may raise", part.span)
-        return "0", "FS"        # its text is not computed: usable only as a part name
+            if not ok:
+                raise Unsupported("f-string field whose format may raise", part.span)
+            fields.append(code)
+        # its text is not computed (usable only as a part name); its fields run, for their
+        # errors and steps, and a spec that fits the field's type cannot raise
+        return (f"drop(({''.join(c + ', ' for c in fields)}))" if fields else "np.int64(0)"), "FS"
 
     def e_Comprehension(self, node):
         if node.kind is not ir.CompKind.LIST:
@@ -422,10 +444,13 @@ class ExprGen:
             value = self.mod.lib.state.globals.get(f.id)
             if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
                 args = self._bind(node, ("part_name", "width", "height", "depth", "x_pos", "y_pos", "z_pos"))
-                self._name_arg(args[0], node)
+                label = self._name_arg(args[0], node)
                 nums = [self.number(a) for a in args[1:]]
                 # make_part costs what the interpreter charges: one call + its return statement
-                return f"chg(mkpart({', '.join(nums)}, st), st, 2)", "P"
+                part = f"mkpart({', '.join(nums)}, st)"
+                if label is not None:           # the name's fields run first, as arguments do
+                    part = f"second({label}, {part})"
+                return f"chg({part}, st, 2)", "P"
             if getattr(value, "defn", None) is not None and f.id in self.mod.lib.module.functions:
                 return self._user_call(node, value.defn)
         raise Unsupported(f"call of {f.id}", node.span)
@@ -449,11 +474,13 @@ class ExprGen:
         return conv(code, t, "f")
 
     def _name_arg(self, node, call):
+        """The code of a part name that must run (its value is not kept), or None."""
         if isinstance(node, ir.Const) and (node.value is None or isinstance(node.value, str)):
-            return
-        _, t = self.expr(node)
+            return None
+        code, t = self.expr(node)
         if t not in ("S", "E", "FS"):
             raise Unsupported("part name that is not a string", call.span)
+        return code
 
     def _builtin(self, node, name: str) -> tuple[str, str]:
         args = node.args
@@ -464,15 +491,19 @@ class ExprGen:
             names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
             kws = [k for k in node.keywords if k.name == "name"]
             stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
-            if kws:
-                self._name_arg(kws[0].value, node)
+            label = self._name_arg(kws[0].value, node) if kws else None
+            if label is not None and node.keywords[-1] is not kws[0]:
+                raise Unsupported("Part(name=...) before other keyword arguments", node.span)
             nums = [self.number(a) for a in self._bind(stripped, names)]
-            return f"mkpart({', '.join(nums)}, st)", "P"
+            part = f"mkpart({', '.join(nums)}, st)"
+            return (f"first({part}, {label})" if label is not None else part), "P"
         if name == "CoordFrame":
             nums = [self.number(a) for a in self._bind(node, ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))]
             return f"({', '.join(nums)})", "F"
         if node.keywords:
             raise Unsupported(f"{name}() with keyword arguments", node.span)
+        if name == "round" and len(args) == 2:
+            return self._round_digits(node)
         codes = [self.expr(a) for a in args]
         if name in ("min", "max") and len(codes) >= 2 and all(t in NUM for _, t in codes):
             t = None
@@ -510,6 +541,19 @@ class ExprGen:
             return f"({c} != 0)", "b"
         raise Unsupported(f"built-in {name}()", node.span)
 
+    def _round_digits(self, node) -> tuple[str, str]:
+        """round(x, n) for a constant 0 <= n <= 15: an int stays itself; a float is k / 10**n
+        where x * 10**n is clearly off a tie (else only the interpreter can decide)."""
+        x, digits = node.args
+        if not (isinstance(digits, ir.Const) and type(digits.value) is int and 0 <= digits.value <= 15):
+            raise Unsupported("round() to a computed number of digits", node.span)
+        code, t = self.expr(x)
+        if t in ("i", "b"):
+            return conv(code, t, "i"), "i"
+        if t != "f":
+            raise Unsupported(f"round() of {t} to digits", node.span)
+        return f"py_round_digits({code}, {float(10 ** digits.value)!r}, st)", "f"
+
     def _method(self, node, f: ir.Attribute) -> tuple[str, str]:
         recv = f.value
         if isinstance(recv, ir.Name) and recv.scope is Scope.GLOBAL and \
@@ -523,6 +567,10 @@ class ExprGen:
             if f.attr in _MATH1 and len(fl) == 1:
                 fn, rt = _MATH1[f.attr]
                 return f"{fn}({fl[0]})", rt
+            if f.attr == "hypot" and len(fl) == 2:
+                return f"py_hypot({fl[0]}, {fl[1]}, st)", "f"
+            if f.attr == "log" and len(fl) == 2:
+                return f"truediv(py_log({fl[0]}), py_log({fl[1]}))", "f"     # CPython's loghelper quotient
             if f.attr == "atan2" and len(fl) == 2:
                 return f"math.atan2({fl[0]}, {fl[1]})", "f"
             if f.attr == "pow" and len(fl) == 2:
@@ -540,11 +588,25 @@ class ExprGen:
                 _, key = self.local(recv)
                 self.types[key] = join(self.types.get(key), merged)
             return f"plist_append({code}, {convert(pc, pt, elem_of(merged))}, st)", "N"
-        if t == "L" and f.attr == "extend" and len(node.args) == 1 and not node.keywords:
+        if (t in ("L", EMPTY) or isinstance(t, tuple) and t[0] == "A") and f.attr == "extend" \
+                and len(node.args) == 1 and not node.keywords:
             oc, ot = self.expr(node.args[0])
-            if ot not in ("L", EMPTY):
+            if not (ot in ("L", EMPTY) or isinstance(ot, tuple) and ot[0] == "A"):
                 raise Unsupported("extend with a non-list", node.span)
+            merged = join(t, ot)
+            if isinstance(recv, ir.Name) and recv.scope is Scope.LOCAL:
+                _, key = self.local(recv)
+                self.types[key] = join(self.types.get(key), merged)
             return f"plist_extend_charged({code}, {oc}, st)", "N"
+        if isinstance(t, str) and t.startswith("D:") and f.attr == "get" and len(node.args) == 2 \
+                and not node.keywords:
+            kc, kt = self.expr(node.args[0])
+            dc, dt = self.expr(node.args[1])
+            if kt not in ("E", "S", "i") or dt not in NUM or not code.startswith("cdict"):
+                raise Unsupported(f"dict.get({kt}, {dt})", node.span)
+            rt = join(t[2:], "i" if dt == "b" else dt)
+            out = f"{code}_get({kc}, {conv(dc, dt, rt) if dt != rt else dc})"
+            return (f"nx({out}, st)" if rt == "n" and t[2:] != rt else out), rt
         raise Unsupported(f"method .{f.attr} of {t}", node.span)
 
     def _nested_call(self, node, f: ir.Name) -> tuple[str, str]:
@@ -609,14 +671,3 @@ class ExprGen:
         codes, types = self._bind_user(node, defn)
         ident, ret = self.mod.function(defn.name, tuple(types), node.span)
         return f"{ident}({', '.join(codes)}{', ' if codes else ''}st)", ret
-
-
-def _pure(node) -> bool:
-    """Expressions that cannot raise: names, constants, frame fields, + - * of those."""
-    if isinstance(node, (ir.Name, ir.Const)):
-        return True
-    if isinstance(node, ir.Attribute):
-        return _pure(node.value)
-    if isinstance(node, ir.BinOp) and node.op in (Op.ADD, Op.SUB, Op.MUL):
-        return _pure(node.left) and _pure(node.right)
-    return False

@@ -1,6 +1,8 @@
 """Named regressions of the grid backends (issue 15): each case runs under CPython, the reference
 interpreter and every registered backend, which must agree bit for bit; ``fast`` says whether
 the numba backend must run the case itself (exactly) or must decline it."""
+import textwrap
+
 import pytest
 
 from threeway import compare, library
@@ -139,3 +141,36 @@ def test_step_limit_counts_membership_and_range_step_once():
 def test_list_concatenation_past_the_list_limit_fails():
     _case(f"xs = [{PART.format(1.0)}]\nfor i in range(n):\n    xs = xs + xs\nreturn [xs[0]]",
           "n: int = 3", [{"n": 3}, {"n": 21}])
+
+
+# ---------------------------------------------------------------- coverage (run jitted, exactly)
+def test_llm_style_constructs_run_jitted_exactly():
+    # round to digits, dict.get, math.hypot / log(x, base), f-string fields that may raise,
+    # extend and truth of number lists, iteration over a literal list of tuples
+    body = """
+    xs = []
+    if not xs:
+        xs.extend([w * 2.0, w + 1.0])
+    size = SIZES.get(style, 0.5) * round(w * CF.width, 2)
+    r = math.hypot(w, CF.depth) + math.log(CF.height + w, 2.0 + n)
+    parts = []
+    for k, (dx, dz) in enumerate([(0.1, 0.2), (-0.1, w)]):
+        parts.append(make_part(f"leg_{k}_{10 // n}", size + xs[k] * 0.0, r, 0.1 + round(n, 1), dx, 0.0, dz))
+    return parts
+"""
+    _case(textwrap.dedent(body), 'w: float = 0.5, n: int = 2, style: str = "a"',
+          [{"w": 0.5, "n": 2, "style": "a"}, {"w": 0.125, "n": 0, "style": "b"}, {"w": 0.305, "n": 1, "style": "c"},
+           {"w": -2.5, "n": -3, "style": "a"}, {"w": 0.3, "n": -1, "style": "b"}],
+          prelude='SIZES = {"a": 1.0, "b": 0.25}\n')
+
+
+def test_list_slices_clamp_like_cpython():
+    body = f"""xs = [w, w * 2.0, w + 1.0, 3.0]
+ps = [{PART.format('1.0')}, {PART.format('2.0')}]
+ys = xs[a:b] + xs[:a] + xs[b:] + xs[:]
+out = ps[a:] + ps[:b]
+for y in ys[1:-1]:
+    out.append({PART.format('y')})
+return out"""
+    _case(body, "w: float = 0.5, a: int = 1, b: int = 2",
+          [{"w": 0.5, "a": a, "b": b} for a in (-5, -1, 0, 1, 3, 9) for b in (-9, -2, 0, 2, 4, 7)])
