@@ -27,32 +27,26 @@ from contextlib import contextmanager
 
 from shapedsl import builtins as B
 from shapedsl import ir
-from shapedsl.interp import UserFunction, _Raised, bind_args
+from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
-from shapedsl.values import FIELDS, CoordFrame
+from shapedsl.compiled_calls import _IMMUTABLE, CallEmitter
+from shapedsl.compiled_comp import ComprehensionEmitter
+from shapedsl.compiled_cost import static_cost
+from shapedsl.values import FIELDS
 
 _ARITH = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*", Op.DIV: "/", Op.FLOORDIV: "//", Op.MOD: "%"}
 _CMP = {Op.EQ: "==", Op.NE: "!=", Op.LT: "<", Op.LE: "<=", Op.GT: ">", Op.GE: ">=", Op.IN: "in",
         Op.NOT_IN: "not in", Op.IS: "is", Op.IS_NOT: "is not"}
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
-_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
 
 
 class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
 
 
-class _Arg:
-    """A placeholder for argument ``i`` while binding a call statically."""
-    __slots__ = ("i",)
-
-    def __init__(self, i: int):
-        self.i = i
-
-
-class FunctionCompiler:
+class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     """Generates the source of one top-level function; ``ns`` is its namespace."""
 
     def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
@@ -70,6 +64,7 @@ class FunctionCompiler:
         self.known: dict[str, object] = {}   # expression -> its value, for numeric constants
         self.floats: set[str] = set()        # temporaries that can only hold a float
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
+        self.precharged = False              # emitting a segment whose steps are charged (stmts)
 
     # ------------------------------------------------------------ emission
     def emit(self, text: str) -> None:
@@ -120,8 +115,10 @@ class FunctionCompiler:
         self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
                   f"{self.k(f'more than {mc} cells allocated in one call')})")
 
-    def charge_step(self) -> None:
-        self.emit("_n = rt.steps + 1")
+    def charge_step(self, n: int = 1) -> None:
+        if self.precharged:            # inside a segment: its total was charged at its start
+            return
+        self.emit(f"_n = rt.steps + {n}")
         self.emit("rt.steps = _n")
         self.emit("if _n >= rt.next_check: rt._check_budget()")
 
@@ -171,18 +168,53 @@ class FunctionCompiler:
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
         if lib:
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, {value}))")
+            # a shallow copy of a list, as the interpreter records: the caller may extend it in place
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, "
+                      f"_list({value}) if _type({value}) is _list else {value}))")
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
     def stmts(self, body) -> None:
-        for st in body:
-            self.charge_step()
-            self.emit(f"rt.span = {self.k(st.span)}")
-            handler = getattr(self, f"s_{type(st).__name__}", None)
-            if handler is None:
-                raise Unsupported(f"statement {type(st).__name__}")
-            handler(st)
+        i = 0
+        while i < len(body):
+            j, total = i, 0
+            while j < len(body):
+                c = static_cost(body[j], self.static_global)
+                if c is None:
+                    break
+                total += c
+                j += 1
+            if j - i >= 2 and not self.precharged:
+                self.segment(body[i:j], total)
+                i = j
+            else:
+                self.stmt(body[i])
+                i += 1
+
+    def segment(self, run, total: int) -> None:
+        """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
+        charge among them can reach a check, else one by one."""
+        before = set(self.bound)
+        self.emit(f"if rt.steps + {total} < rt.next_check:")
+        with self.block():
+            self.emit(f"rt.steps += {total}")
+            self.precharged = True
+            for st in run:
+                self.stmt(st)
+            self.precharged = False
+        self.bound = before
+        self.emit("else:")
+        with self.block():
+            for st in run:
+                self.stmt(st)
+
+    def stmt(self, st) -> None:
+        self.charge_step()
+        self.emit(f"rt.span = {self.k(st.span)}")
+        handler = getattr(self, f"s_{type(st).__name__}", None)
+        if handler is None:
+            raise Unsupported(f"statement {type(st).__name__}")
+        handler(st)
 
     def s_Assign(self, st):
         v = self.ex(st.value)
@@ -394,7 +426,9 @@ class FunctionCompiler:
         elif op is Op.MUL and floats and not inplace:
             guard = ""
         elif op in _ARITH:
-            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else f"_type({a}) is _float"
+            # numbers on both sides (or a float on the left) never reach apply's sequence checks
+            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else \
+                f"_type({a}) is _float or (_type({a}) is _int and _type({b}) in _NUM)"
         sym = _ARITH.get(op)
         if guard is not None:
             if guard:
@@ -419,6 +453,14 @@ class FunctionCompiler:
             self.ind += 1
         if inplace:
             self.emit(f"{t} = rt._inplace({self.k(op)}, {a}, {b}, {self.k(span)})")
+        elif op is Op.ADD and not floats:
+            # list + list within the length limit: what apply computes, without its checks
+            self.emit(f"if _type({a}) is _list and _type({b}) is _list and "
+                      f"_len({a}) + _len({b}) <= {self.limits.list_length}: {t} = {a} + {b}")
+            self.emit("else:")
+            with self.block():
+                self.raising(f"{t} = _apply({self.k(op)}, ({a}, {b}), _L)", span)
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
         else:
             self.raising(f"{t} = _apply({self.k(op)}, ({a}, {b}), _L)", span)
             self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
@@ -496,7 +538,11 @@ class FunctionCompiler:
     def e_Attribute(self, node):
         fac = self.static_global(node.value)
         if isinstance(fac, B.Facade):
-            return self.k(fac.attrs[node.attr])
+            value = fac.attrs[node.attr]
+            name = self.k(value)
+            if type(value) in (int, float):      # math.pi and friends: numeric constants
+                self.known[name] = value
+            return name
         r = self.ex(node.value)
         t = self.tmp()
         sp = self.k(node.span)
@@ -573,184 +619,3 @@ class FunctionCompiler:
         return t
 
     # ------------------------------------------------------------ calls
-    def e_Call(self, node):
-        f = node.func
-        if type(f) is ir.Attribute:
-            fac = self.static_global(f.value)
-            if isinstance(fac, B.Facade):
-                return self.call_builtin(fac.attrs[f.attr], node)
-            return self.call_method(f, node)
-        target = None
-        if type(f) is ir.Name:
-            target = self.static_global(f) if f.scope is Scope.GLOBAL else (
-                B.FUNCTIONS[f.id] if f.scope is Scope.BUILTIN else None)
-        if isinstance(target, B.Builtin):
-            return self.call_builtin(target, node)
-        if isinstance(target, UserFunction) and target.env is None:
-            return self.call_user(target, node)
-        fv = self.ex(f)
-        args, kwargs = self.arguments(node)
-        t = self.tmp()
-        self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
-        return t
-
-    def arguments(self, node) -> tuple[str, str]:
-        args = [self.ex(a) for a in node.args]
-        kws = [(self.k(kw.name), self.ex(kw.value)) for kw in node.keywords]
-        return "[" + ", ".join(args) + "]", "{" + ", ".join(f"{k}: {v}" for k, v in kws) + "}"
-
-    def call_method(self, f, node):
-        recv = self.ex(f.value)
-        m, fv, attr = self.tmp(), self.tmp(), self.k(f.attr)
-        is_append = f.attr == "append" and len(node.args) == 1 and not node.keywords
-        list_impl = B.METHODS[list].get(f.attr)
-        if list_impl is not None:
-            self.emit(f"if _type({recv}) is _list: {m} = {self.k(list_impl)}")
-            self.emit(f"else: {m} = _method({recv}, {attr})")
-        else:
-            self.emit(f"{m} = _method({recv}, {attr})")
-        self.emit(f"if {m} is None: {fv} = rt._getattr({recv}, {attr}, {self.k(f.span)})")
-        t = self.tmp()
-        sp = self.k(node.span)
-        if is_append:
-            a = self.ex(node.args[0])
-            self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
-            self.emit(f"    {recv}.append({a})")
-            self.emit("    rt.cells += 1")
-            self.emit(f"    {t} = None")
-            self.emit(f"elif {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, [{a}], {{}}, {sp})")
-            self.emit(f"else: {t} = rt.call_value({fv}, [{a}], {{}}, {sp})")
-            return t
-        args, kwargs = self.arguments(node)
-        self.emit(f"if {m} is not None: {t} = rt.call_method({m}, {recv}, {attr}, {args}, {kwargs}, {sp})")
-        self.emit(f"else: {t} = rt.call_value({fv}, {args}, {kwargs}, {sp})")
-        return t
-
-    def call_builtin(self, fn: B.Builtin, node):
-        t = self.tmp()
-        if fn.name in ("Part", "CoordFrame"):
-            return self.call_box(fn, node)
-        if fn.name == "len" and len(node.args) == 1 and not node.keywords:
-            a = self.ex(node.args[0])
-            self.raising(f"{t} = _len({a})", node.span)
-            return t
-        args, kwargs = self.arguments(node)
-        self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
-        self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
-        return t
-
-    def call_box(self, fn: B.Builtin, node):
-        """Part(...) and CoordFrame(...): the binding is known from the call's shape, so it is
-        done once here with the built-in's own ``_bind_box``."""
-        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
-        t = self.tmp()
-        extra = ("name",) if fn.name == "Part" else ()
-        try:
-            bound = B._bind_box(fn.name, list(range(len(node.args))),
-                                {kw.name: len(node.args) + j for j, kw in enumerate(node.keywords)}, extra)
-        except TypeError as exc:
-            self.emit(f"raise _Raised('TypeError', {self.k(str(exc))}, {self.k(node.span)})")
-            return "None"
-        fields = ", ".join(vals[bound[k]] for k in FIELDS)
-        if fn.name == "Part":
-            name = vals[bound["name"]] if "name" in bound else "None"
-            self.emit("_n = rt.parts + 1")
-            self.emit("rt.parts = _n")
-            self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin)")
-        else:
-            self.emit(f"{t} = _new_frame({fields})")
-        return t
-
-    def call_user(self, target: UserFunction, node):
-        """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
-        vals = [self.ex(a) for a in node.args] + [self.ex(kw.value) for kw in node.keywords]
-        n = len(node.args)
-        try:
-            bound = bind_args(target, [_Arg(i) for i in range(n)],
-                              {kw.name: _Arg(n + j) for j, kw in enumerate(node.keywords)}, node.span)
-        except _Raised as exc:
-            self.emit(f"raise _Raised('TypeError', {self.k(exc.message)}, {self.k(node.span)})")
-            return "None"
-        params = target.defn.params
-        n_required = len(params) - len(target.defaults)
-        args = []
-        for i, p in enumerate(params):
-            v = bound[p.name]
-            if isinstance(v, _Arg):
-                args.append(vals[v.i])
-            elif isinstance(v, _IMMUTABLE):
-                args.append(self.k(v))
-            else:                                  # a list or dict default: restored per call
-                args.append(f"{self.k(target)}.defaults[{i - n_required}]")
-        t = self.tmp()
-        self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
-        return t
-
-    # ------------------------------------------------------------ comprehensions
-    def e_Comprehension(self, node):
-        gens = node.generators
-        first = self.ex(gens[0].iter)
-        it = self.tmp()
-        self.raising(f"{it} = _iter({first})", gens[0].span)
-        fname = self.tmp()
-        saved_bound, saved_loops = set(self.bound), self.loops
-        self.loops = []
-        self.emit(f"def {fname}({it}):")
-        with self.block():
-            out = None
-            if node.kind is not ir.CompKind.GEN:
-                out = self.tmp()
-                self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
-            saved_assigned = self.assigned
-            self.assigned = set()
-            for g in gens:
-                for name in _target_names(g.target):
-                    self.bound.discard(name)
-                    self.emit(f"{self.local(name)} = _U")
-            self.comp_level(node, 0, it, out)
-            self.assigned = saved_assigned
-            if out:
-                self.emit(f"return {out}")
-        self.bound, self.loops = saved_bound, saved_loops
-        t = self.tmp()
-        self.emit(f"{t} = {fname}({it})")
-        if node.kind is not ir.CompKind.GEN:
-            self.emit(f"rt.alloc(_check_size({t}, _L))")
-        return t
-
-    def comp_level(self, node, level: int, it: str, out) -> None:
-        gen = node.generators[level]
-        if level > 0:
-            src = self.ex(gen.iter)
-            it = self.tmp()
-            self.raising(f"{it} = _iter({src})", gen.span)
-        item = self.tmp()
-        self.emit("try:")
-        with self.block():
-            self.emit(f"for {item} in {it}:")
-            with self.block():
-                self.charge_step()
-                self.assign(gen.target, item)
-                for c in gen.ifs:
-                    self.emit(f"if not {self.ex(c)}: continue")
-                if level < len(node.generators) - 1:
-                    self.comp_level(node, level + 1, None, out)
-                elif node.kind is ir.CompKind.DICT:
-                    key = self.ex(node.elt)
-                    value = self.ex(node.value)
-                    self.raising(f"{out}[{key}] = {value}", node.span)
-                elif node.kind is ir.CompKind.LIST:
-                    self.emit(f"{out}.append({self.ex(node.elt)})")
-                else:
-                    self.emit(f"yield {self.ex(node.elt)}")
-        self.emit("except _PYE as _e:")
-        self.emit(f"    raise _pyerr(_e, {self.k(gen.span)}) from None")
-
-
-def _target_names(t):
-    if type(t) is ir.Name:
-        return [t.id]
-    if type(t) is ir.TupleTarget:
-        return [n for e in t.elts for n in _target_names(e)]
-    return []

@@ -144,7 +144,7 @@ def test_nested_functions_and_unknown_nodes():
     lib = shapedsl.compile_library(src)
     assert fallback_reason(lib.state.globals["f"], lib.limits) is None
     assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0))[0] == "ok"
-    assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None)[0] == "raise"
+    assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None, raw=True)[0] == "raise"   # call_raw: no boundary check
     # a node kind the generator does not know: that function runs on the interpreter
     from dataclasses import dataclass
     from shapedsl import compiled_rt, ir
@@ -165,3 +165,25 @@ def test_generated_code_has_no_user_text():
     assert entry is not None, reason
     assert "import os" not in code and "xx" not in code and "evil" not in code
     assert entry.__globals__["__builtins__"] == {}
+
+
+def test_every_step_limit_fires_at_the_same_statement():
+    # straight-line runs are charged at once when no charge in them can reach a check
+    # (shapedsl.compiled_cost): at every budget the same limit fires at the same statement
+    lib = shapedsl.load_library(ROOT / "examples" / "chair" / "library.py")
+    frame = shapedsl.CoordFrame(*FRAMES[0])
+    for name in ("four_leg_base", "ladder_back", "pedestal_base", "sample_shape"):
+        outcomes = {both(lib, name, frame, limits=shapedsl.Limits(steps=steps))[0] for steps in range(1, 260)}
+        assert outcomes == {"limit", "ok"}, name
+
+
+PROGRAMS = sorted((ROOT / "examples").glob("*/programs/*.py"))
+
+
+@pytest.mark.parametrize("path", PROGRAMS, ids=[str(p.relative_to(ROOT)) for p in PROGRAMS])
+def test_example_programs_compiled_equals_interpreter(path: Path):
+    lib = shapedsl.load_program(path).library      # program() calls the category's library
+    assert both(lib, "program", raw=True)[0] == "ok"
+    for steps in (5, 40, 150):
+        both(lib, "program", raw=True, limits=shapedsl.Limits(steps=steps))
+    both(lib, "program", raw=True, limits=shapedsl.Limits(parts=3))

@@ -2,7 +2,9 @@
 :data:`COMMANDS` for the main group to add (``for c in COMMANDS: main.add_command(c)``).
 
     shapedsl export PROGRAM|PARTS.json -o OUT.{glb,gltf,obj,stl,ply,3mf} [--no-union] [--restore-scale]
+                    [--up y|z] [--units UNIT] [--scale S]
     shapedsl render PROGRAM|PARTS.json|SEED_DIR -o OUT.png [--by function|label] [--compare OTHER]
+                    [--title T ...] [--size PX] [--limit N]
     shapedsl metrics A B [--json]
     shapedsl deform MESH --from A.py --to B.py -o OUT
 
@@ -12,6 +14,7 @@ main group prints as one message (exit 1); usage errors are click's (exit 2).
 from __future__ import annotations
 
 import json
+import sys
 import time
 from pathlib import Path
 
@@ -22,13 +25,21 @@ from shapedsl.geometry.palette import BY_CHOICES
 _SOURCE = click.Path(exists=True, dir_okay=False)
 
 
-def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: str, seed: int) -> None:
+def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: str, seed: int,
+            up: str | None, units: str | None, scale: float) -> None:
     """Write a program's (or parts file's) parts as a mesh: .glb .gltf .obj .stl .ply .3mf.
 
-    GLB, glTF and 3MF hold one node per part, named by its label and coloured by its function;
-    OBJ, STL and PLY hold the watertight union (every part's box with --no-union)."""
+    GLB and glTF hold one node per part, named by its label and coloured by its function;
+    3MF, OBJ, STL and PLY hold the watertight union (every part's box with --no-union; 3MF
+    colours the union's triangles by part).  One coordinate unit is one metre: 3MF is written
+    z up in millimetres, the others y up in metres, unless --up / --units say otherwise."""
+    from shapedsl.geometry.frames import output_frame
     from shapedsl.geometry.io import load_shape
     from shapedsl.geometry.mesh import export
+    try:
+        output_frame(Path(output).suffix.lower().lstrip("."), up, units, scale)
+    except ValueError as exc:
+        raise click.UsageError(str(exc)) from None
     t0 = time.perf_counter()
     shape = load_shape(source, seed)
     restore = None
@@ -38,24 +49,34 @@ def _export(source: str, output: str, no_union: bool, restore_scale: bool, by: s
             raise GeometryInputError(f"{source}: --restore-scale: this file carries no normalization "
                                      "(seed shapes, and programs/<id>.py beside shapes/<id>.json, do)")
         restore = shape.normalization
-    path = export(shape.parts, output, union=not no_union, restore=restore, by=by, isolate=True)
+    path = export(shape.parts, output, union=not no_union, restore=restore, by=by, isolate=True,
+                  up=up, units=units, scale=scale)
     click.echo(f"wrote {path} ({len(shape.parts)} parts, {time.perf_counter() - t0:.2f} s)")
 
 
 def _render(source: str, output: str, by: str, compare: str | None, titles: tuple[str, ...],
-            size: int, seed: int) -> None:
+            size: int | None, limit: int, seed: int) -> None:
     """Render a shape as a PNG (three-quarter view, shaded cuboids, legend).
 
     --compare draws a second shape beside it at the same scale (titles: target, prediction).
-    SOURCE may be a seed directory: every shapes/*.json in a grid, coloured by label."""
+    SOURCE may be a seed directory: its shapes/*.json in a grid (the first --limit, by file
+    name), coloured by label, --size pixels a cell, --title over the sheet, progress on
+    stderr."""
     from shapedsl.geometry.io import load_parts
-    from shapedsl.geometry.render import render, render_seed_dir
+    from shapedsl.geometry.render import render, render_seed_dir, seed_shape_files
     if Path(source).is_dir():
         if compare:
             raise click.UsageError("--compare does not apply to a seed directory")
-        path = render_seed_dir(source, output, by="label" if by is None else by)
-        click.echo(f"wrote {path}")
+        if len(titles) > 1:
+            raise click.UsageError("a seed directory sheet takes one --title")
+        n = min(len(seed_shape_files(source)), limit or 10 ** 9)
+        with click.progressbar(length=2 * n, label=f"{n} shapes", file=sys.stderr) as bar:
+            path = render_seed_dir(source, output, by="label" if by is None else by, cell=size or 256,
+                                   title=titles[0] if titles else None, limit=limit or None,
+                                   progress=bar.update)
+        click.echo(f"wrote {path} ({n} shapes)")
         return
+    size = size or 512
     parts = load_parts(source, seed)
     other = load_parts(compare, seed) if compare else None
     path = render(parts, output, by=by or "function", compare=other, titles=list(titles) or None, size=size)
@@ -102,6 +123,15 @@ export_command = click.Command(
                      help="Map normalised coordinates back to the seed shape's original ones."),
         click.Option(["--by"], type=click.Choice(BY_CHOICES), default="function", show_default=True,
                      help="Colour parts by producing function or by label."),
+        click.Option(["--up"], type=click.Choice(["y", "z"]), default=None,
+                     help="The up axis in the file [default: z for .3mf, y otherwise]; z turns "
+                          "shapedsl's y up into z up, the front facing -y."),
+        click.Option(["--units"], default=None, metavar="UNIT",
+                     help="Length unit of the written numbers, one coordinate unit being a metre: "
+                          "micron, millimeter (mm), centimeter (cm), inch, foot, meter (m) "
+                          "[default: millimeter for .3mf, which declares it; meter otherwise]."),
+        click.Option(["--scale"], type=click.FloatRange(min=0, min_open=True), default=1.0, show_default=True,
+                     help="Multiply the coordinates first (after --restore-scale)."),
         _seed])
 
 render_command = click.Command(
@@ -112,8 +142,10 @@ render_command = click.Command(
                      help="Colour by function (default) or label (default for a seed directory)."),
         click.Option(["--compare"], type=_SOURCE, default=None, help="A second shape, drawn beside the first."),
         click.Option(["--title", "titles"], multiple=True, help="Panel title (repeat once per panel)."),
-        click.Option(["--size"], type=click.IntRange(64, 4096), default=512, show_default=True,
-                     help="Panel size in pixels."),
+        click.Option(["--size"], type=click.IntRange(64, 4096), default=None,
+                     help="Panel size in pixels [default: 512; 256 a cell of a seed directory sheet]."),
+        click.Option(["--limit"], type=click.IntRange(0), default=100, show_default=True,
+                     help="Seed directory: draw the first N shapes (0: all)."),
         _seed])
 
 metrics_command = click.Command(
