@@ -8,24 +8,23 @@ import sys
 from shapedsl import ir
 from shapedsl.ir import Scope
 from shapedsl.ops import Op
+from shapedsl.backends.numba_calls import CallGen
 from shapedsl.backends.numba_ops import INT_RESULT, NB_OPS
 from shapedsl.backends.numba_types import (EMPTY, NUM, Unsupported, _lit, _num_type, _Scope, conv, convert,
                                           elem_of, join, join_elem)
 
 _FIELD_INDEX = {"width": 0, "height": 1, "depth": 2, "x_pos": 3, "y_pos": 4, "z_pos": 5}
-_MATH1 = {"sqrt": ("py_sqrt", "f"), "sin": ("py_sin", "f"), "cos": ("py_cos", "f"), "tan": ("py_tan", "f"),
-          "asin": ("py_asin", "f"), "acos": ("py_acos", "f"), "atan": ("math.atan", "f"),
-          "exp": ("py_exp", "f"), "log": ("py_log", "f"), "log10": ("py_log10", "f"), "log2": ("py_log2", "f"),
-          "fabs": ("math.fabs", "f"), "radians": ("math.radians", "f"), "degrees": ("math.degrees", "f"),
-          "floor": ("py_floor", "i"), "ceil": ("py_ceil", "i"), "trunc": ("py_int", "i")}
 _MATH_CONST = {"pi": "math.pi", "e": "math.e", "tau": "math.tau", "inf": "math.inf", "nan": "math.nan"}
 _INT_SPEC = re.compile(r"^(.?[<>^=])?[+\- ]?#?0?\d*[,_]?[bdoxXneEfFgG%]?$")
 _FLOAT_SPEC = re.compile(r"^(.?[<>^=])?[+\- ]?#?0?\d*[,_]?(\.\d+)?[eEfFgG%]?$")
 _STR_SPEC = re.compile(r"^(.?[<>^])?\d*s?$")
+# on type "n" (an int or a float, carried as a float) these may give what no int gives (-0.0, or
+# an int past 2**53); ``nx`` sends such an execution to the reference interpreter
+_N_GUARDED = (Op.ADD, Op.SUB, Op.MUL, Op.FLOORDIV, Op.MOD, Op.POW)
 
 
 
-class ExprGen:
+class ExprGen(CallGen):
     """Expression emission; needs ``self.mod``, ``self.scopes``, ``self.types``, ``emit`` and ``local``."""
 
     # ------------------------------------------------------------ expressions
@@ -44,7 +43,7 @@ class ExprGen:
         code, t = self.expr(node)
         if t in NUM:
             return f"({code} != 0)"
-        if t == "L":
+        if t == "L" or isinstance(t, tuple) and t[0] == "A":
             return f"(len({code}) != 0)"
         if t == "E":
             raise Unsupported("truth value of a string", node.span)
@@ -76,7 +75,7 @@ class ExprGen:
                 if self.final:
                     raise Unsupported(f"'{node.id}' may be used before it is assigned", node.span)
                 return ident, "i"               # provisional, until inference settles
-            return ident, t
+            return self.unbound_guard(node, ident, key), t
         if node.scope is Scope.GLOBAL:
             value = self.mod.lib.state.globals.get(node.id)
             if type(value) in (int, float, bool):
@@ -96,9 +95,12 @@ class ExprGen:
         a, at = self.expr(node.left)
         b, bt = self.expr(node.right)
         if node.op is Op.ADD and at in ("L", EMPTY) and bt in ("L", EMPTY):
-            return f"plist_concat({a}, {b})", "L"
+            return f"plist_concat({a}, {b}, st)", "L"
         if node.op is Op.ADD and isinstance(at, tuple) and at == bt and at[0] == "A":
-            return f"plist_concat({a}, {b})", at
+            return f"plist_concat({a}, {b}, st)", at
+        if node.op is Op.POW and at in ("i", "b") and bt in ("i", "b") and isinstance(node.right, ir.Const) \
+                and node.right.value >= 0:
+            return f"ipow({conv(a, at, 'i')}, {conv(b, bt, 'i')})", "i"
         return self.binop(node.op, a, at, b, bt, node.span)
 
     def binop(self, op: Op, a, at, b, bt, span) -> tuple[str, str]:
@@ -107,11 +109,15 @@ class ExprGen:
         nb_int, nb_float = NB_OPS[op]
         if at in ("i", "b") and bt in ("i", "b"):
             code = nb_int.format(conv(a, at, "i"), conv(b, bt, "i"))
-            return code, INT_RESULT.get(op, "i")
+            rt = INT_RESULT.get(op, "i")
+            return (f"nx({code}, st)" if rt == "n" else code), rt
         rt = "f" if "f" in (at, bt) else "n"
         a = conv(a, at, "f") if at in ("i", "b") else a
         b = conv(b, bt, "f") if bt in ("i", "b") else b
-        return nb_float.format(a, b), ("f" if op is Op.DIV else rt)
+        code = nb_float.format(a, b)
+        if rt == "n" and op in _N_GUARDED:
+            code = f"nx({code}, st)"
+        return code, ("f" if op is Op.DIV else rt)
 
     def e_UnaryOp(self, node):
         if node.op is Op.NOT:
@@ -122,20 +128,25 @@ class ExprGen:
         nb_int, nb_float = NB_OPS[node.op]
         if t in ("i", "b"):
             return nb_int.format(conv(code, t, "i")), "i"
-        return nb_float.format(code), t
+        code = nb_float.format(code)
+        return (f"nx({code}, st)" if t == "n" and node.op is Op.NEG else code), t
 
     def e_Compare(self, node):
         parts = []
         left, lt = self.expr(node.left)
-        for op, comp in zip(node.ops, node.comparators):
-            if op in (Op.IN, Op.NOT_IN):
-                if not isinstance(comp, (ir.TupleExpr, ir.ListExpr)):
-                    raise Unsupported("'in' other than membership in a literal tuple", node.span)
-                alts = [self._eq(left, lt, *self.expr(e), node.span) for e in comp.elts] or ["False"]
-                test = "(" + " or ".join(alts) + ")"
-                parts.append(test if op is Op.IN else f"(not {test})")
-                continue
-            right, rt = self.expr(comp)
+        for k, (op, comp) in enumerate(zip(node.ops, node.comparators)):
+            # a later operand of a chain runs only when the comparisons before it hold
+            self.conditional += k > 0
+            try:
+                if op in (Op.IN, Op.NOT_IN):
+                    if len(node.ops) > 1:
+                        raise Unsupported("'in' inside a chained comparison", node.span)
+                    test = self._membership(left, lt, comp, node.span)
+                    parts.append(test if op is Op.IN else f"(not {test})")
+                    continue
+                right, rt = self.expr(comp)
+            finally:
+                self.conditional -= k > 0
             if op in (Op.EQ, Op.NE):
                 eq = self._eq(left, lt, right, rt, node.span)
                 parts.append(eq if op is Op.EQ else f"(not {eq})")
@@ -147,6 +158,26 @@ class ExprGen:
         if len(node.ops) > 1 and not all(isinstance(c, (ir.Name, ir.Const)) for c in node.comparators[:-1]):
             raise Unsupported("chained comparison with a computed middle operand", node.span)
         return "(" + " and ".join(parts) + ")", "b"
+
+    def _membership(self, x, xt, seq, span) -> str:
+        """``x in (a, b, ...)``: x first, then every element (CPython builds the tuple before
+        it looks), then the comparisons; the interpreter charges a step per element walked."""
+        if not isinstance(seq, (ir.TupleExpr, ir.ListExpr)):
+            raise Unsupported("'in' other than membership in a literal tuple", span)
+        if xt not in NUM and xt not in ("S", "E"):
+            raise Unsupported(f"'in' of a {xt}", span)
+        elts = [self.expr(e) for e in seq.elts]
+        tests = []
+        for k, (_, et) in enumerate(elts):
+            if et not in NUM and et not in ("S", "E"):
+                raise Unsupported(f"'in' a sequence holding {et}", span)
+            tests.append(self._eq("x", xt, f"t[{k}]", et, span))
+        name = self.mod.helper(("in", tuple(tests), xt in NUM),
+                               "@njit(cache=True)\ndef {name}(x, t, st):\n" +
+                               ("    if x != x:\n        redo(st)\n" if xt in NUM else "") +
+                               f"    return {' or '.join(tests) or 'False'}\n")
+        items = "(" + "".join(c + ", " for c, _ in elts) + ")"
+        return f"chg({name}({x}, {items}, st), st, {len(elts)})"
 
     def _eq(self, a, at, b, bt, span) -> str:
         if at in NUM and bt in NUM:
@@ -198,6 +229,8 @@ class ExprGen:
 
     def e_Subscript(self, node):
         code, t = self.expr(node.value)
+        if isinstance(node.index, ir.Slice):
+            return self._slice(node, code, t)
         key, kt = self.expr(node.index)
         if (t == "L" or isinstance(t, tuple) and t[0] == "A" and t[1] is not None) and kt in ("i", "b"):
             return f"plist_get({code}, {conv(key, kt, 'i')})", elem_of(t)
@@ -211,9 +244,29 @@ class ExprGen:
                 return f"{code}[{k}]", t[1][k]
             if elem_of(t) is not None and kt in ("i", "b"):
                 return f"tup_get({code}, {conv(key, kt, 'i')})", elem_of(t)
-        if t.startswith("D:") and kt in ("E", "S", "i"):
+        if isinstance(t, tuple) and t[0] in ("A", "T") and kt == "f":
+            if elem_of(t) is None:
+                raise Unsupported(f"subscript of {t} by a float", node.span)
+            return f"raise_type_index({code})", elem_of(t)
+        if isinstance(t, str) and t.startswith("D:") and kt in ("E", "S", "i"):
             return f"{code}({key})", t[2:]
         raise Unsupported(f"subscript of {t} by {kt}", node.span)
+
+    def _slice(self, node, code, t) -> tuple[str, str]:
+        """lst[lo:hi] of a list (CPython's clamping; a step per item, as the interpreter)."""
+        sl = node.index
+        if not (t == "L" or isinstance(t, tuple) and t[0] == "A" and t[1] is not None) or sl.step is not None:
+            raise Unsupported(f"slice of {t}", node.span)
+        bounds = []
+        for b in (sl.lower, sl.upper):
+            if b is None:
+                bounds += ["0", "False"]
+                continue
+            bc, bt = self.expr(b)
+            if bt not in ("i", "b"):
+                raise Unsupported(f"slice bound of {bt}", node.span)
+            bounds += [conv(bc, bt, "i"), "True"]
+        return f"plist_slice({code}, {', '.join(bounds)}, st)", t
 
     def e_ListExpr(self, node):
         if not node.elts:
@@ -240,6 +293,7 @@ class ExprGen:
         return name, "D:" + vt
 
     def e_FString(self, node):
+        fields = []
         for part in node.parts:
             if isinstance(part, str):
                 continue
@@ -248,9 +302,12 @@ class ExprGen:
             ok = (t in ("i", "b") and _INT_SPEC.match(spec)) or (t == "f" and _FLOAT_SPEC.match(spec)) or \
                  (t == "n" and _FLOAT_SPEC.match(spec) and not spec.endswith(("d", "b", "o", "x", "X"))) or \
                  (t in ("E", "S") and _STR_SPEC.match(spec)) or (part.conversion and not spec)
-            if not ok or not _pure(part.value):
-                raise Unsupported("f-string field that may raise", part.span)
-        return "0", "S"
+            if not ok:
+                raise Unsupported("f-string field whose format may raise", part.span)
+            fields.append(code)
+        # its text is not computed (usable only as a part name); its fields run, for their
+        # errors and steps, and a spec that fits the field's type cannot raise
+        return (f"drop(({''.join(c + ', ' for c in fields)}))" if fields else "np.int64(0)"), "FS"
 
     def e_Comprehension(self, node):
         if node.kind is not ir.CompKind.LIST:
@@ -368,212 +425,3 @@ class ExprGen:
                 raise Unsupported("range() of a value that may be a float", a.span)
             args.append(conv(code, t, "i"))
         return args
-
-    def e_Call(self, node):
-        f = node.func
-        if isinstance(f, ir.Attribute):
-            return self._method(node, f)
-        if not isinstance(f, ir.Name):
-            raise Unsupported("call of a computed value", node.span)
-        if f.scope is Scope.BUILTIN:
-            return self._builtin(node, f.id)
-        if f.scope is Scope.LOCAL:
-            return self._nested_call(node, f)
-        if f.scope is Scope.GLOBAL:
-            value = self.mod.lib.state.globals.get(f.id)
-            if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
-                args = self._bind(node, ("part_name", "width", "height", "depth", "x_pos", "y_pos", "z_pos"))
-                self._name_arg(args[0], node)
-                nums = [self.number(a) for a in args[1:]]
-                # make_part costs what the interpreter charges: one call + its return statement
-                return f"chg(mkpart({', '.join(nums)}, st), st, 2)", "P"
-            if getattr(value, "defn", None) is not None and f.id in self.mod.lib.module.functions:
-                return self._user_call(node, value.defn)
-        raise Unsupported(f"call of {f.id}", node.span)
-
-    def _bind(self, node, names: tuple) -> list:
-        if len(node.args) > len(names):
-            raise Unsupported("too many arguments", node.span)
-        bound = dict(zip(names, node.args))
-        for k in node.keywords:
-            if k.name not in names or k.name in bound:
-                raise Unsupported("bad keyword argument", node.span)
-            bound[k.name] = k.value
-        if any(n not in bound for n in names):
-            raise Unsupported("missing argument", node.span)
-        return [bound[n] for n in names]
-
-    def number(self, node) -> str:
-        code, t = self.expr(node)
-        if t not in NUM:
-            raise Unsupported("a part field that is not a number", node.span)
-        return conv(code, t, "f")
-
-    def _name_arg(self, node, call):
-        if isinstance(node, ir.Const) and (node.value is None or isinstance(node.value, str)):
-            return
-        _, t = self.expr(node)
-        if t not in ("S", "E"):
-            raise Unsupported("part name that is not a string", call.span)
-
-    def _builtin(self, node, name: str) -> tuple[str, str]:
-        args = node.args
-        if name in ("sum", "min", "max", "any", "all") and len(args) == 1 and not node.keywords \
-                and isinstance(args[0], ir.Comprehension) and args[0].kind is ir.CompKind.GEN:
-            return self._consume(name, args[0])
-        if name == "Part":
-            names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
-            kws = [k for k in node.keywords if k.name == "name"]
-            stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
-            if kws:
-                self._name_arg(kws[0].value, node)
-            nums = [self.number(a) for a in self._bind(stripped, names)]
-            return f"mkpart({', '.join(nums)}, st)", "P"
-        if name == "CoordFrame":
-            nums = [self.number(a) for a in self._bind(node, ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))]
-            return f"({', '.join(nums)})", "F"
-        if node.keywords:
-            raise Unsupported(f"{name}() with keyword arguments", node.span)
-        codes = [self.expr(a) for a in args]
-        if name in ("min", "max") and len(codes) >= 2 and all(t in NUM for _, t in codes):
-            t = None
-            for _, ct in codes:
-                t = join(t, ct if ct != "b" else "i")
-            fn = "pmax2" if name == "max" else "pmin2"
-            acc = conv(codes[0][0], codes[0][1], t)
-            for c, ct in codes[1:]:
-                acc = f"{fn}({acc}, {conv(c, ct, t)})"
-            return f"chg({acc}, st, {len(codes)})", t
-        if len(codes) != 1:
-            raise Unsupported(f"{name}() with {len(codes)} arguments", node.span)
-        (c, t), = codes
-        if name == "len" and (elem_of(t) is not None or t == EMPTY):
-            return f"np.int64(len({c}))", "i"
-        if name in ("sum", "min", "max") and elem_of(t) in NUM:
-            et = elem_of(t)
-            if name == "sum" and sys.version_info >= (3, 12) and et != "i":
-                raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", node.span)
-            rt = ("i" if et in ("i", "b") else et) if name == "sum" else et
-            return f"chg(seq_{name}({c}), st, len({c}))", rt
-        if t not in NUM:
-            raise Unsupported(f"{name}() of {t}", node.span)
-        if name == "abs":
-            return (f"iabs({conv(c, t, 'i')})", "i") if t in ("i", "b") else (f"abs({c})", t)
-        if name == "round":
-            return (conv(c, t, "i"), "i") if t in ("i", "b") else (f"py_round({c})", "i")
-        if name == "int":
-            return (conv(c, t, "i"), "i") if t in ("i", "b") else (f"py_int({c})", "i")
-        if name == "float":
-            return f"float({c})", "f"
-        if name == "bool":
-            return f"({c} != 0)", "b"
-        raise Unsupported(f"built-in {name}()", node.span)
-
-    def _method(self, node, f: ir.Attribute) -> tuple[str, str]:
-        recv = f.value
-        if isinstance(recv, ir.Name) and recv.scope is Scope.GLOBAL and \
-                getattr(self.mod.lib.state.globals.get(recv.id), "name", None) == "math":
-            if node.keywords:
-                raise Unsupported("math function with keywords", node.span)
-            codes = [self.expr(a) for a in node.args]
-            if any(t not in NUM for _, t in codes):
-                raise Unsupported(f"math.{f.attr} of a non-number", node.span)
-            fl = [conv(c, t, "f") if t in ("i", "b") else c for c, t in codes]
-            if f.attr in _MATH1 and len(fl) == 1:
-                fn, rt = _MATH1[f.attr]
-                return f"{fn}({fl[0]})", rt
-            if f.attr == "atan2" and len(fl) == 2:
-                return f"math.atan2({fl[0]}, {fl[1]})", "f"
-            if f.attr == "pow" and len(fl) == 2:
-                return f"py_mpow({fl[0]}, {fl[1]})", "f"
-            if f.attr == "copysign" and len(fl) == 2:
-                return f"math.copysign({fl[0]}, {fl[1]})", "f"
-            raise Unsupported(f"math.{f.attr}", node.span)
-        code, t = self.expr(recv)
-        if (t == "L" or t == EMPTY or isinstance(t, tuple) and t[0] == "A") and f.attr == "append" \
-                and len(node.args) == 1 and not node.keywords:
-            pc, pt = self.expr(node.args[0])
-            new = "L" if pt == "P" else ("A", pt)
-            merged = join(t, new)
-            if isinstance(recv, ir.Name) and recv.scope is Scope.LOCAL:
-                _, key = self.local(recv)
-                self.types[key] = join(self.types.get(key), merged)
-            return f"plist_append({code}, {convert(pc, pt, elem_of(merged))})", "N"
-        if t == "L" and f.attr == "extend" and len(node.args) == 1 and not node.keywords:
-            oc, ot = self.expr(node.args[0])
-            if ot not in ("L", EMPTY):
-                raise Unsupported("extend with a non-list", node.span)
-            return f"plist_extend_charged({code}, {oc}, st)", "N"
-        raise Unsupported(f"method .{f.attr} of {t}", node.span)
-
-    def _nested_call(self, node, f: ir.Name) -> tuple[str, str]:
-        _, key = self.local(f)
-        t = self.types.get(key)
-        if not (isinstance(t, tuple) and t[0] == "FN" and f.depth == len(self.scopes) - self._fn_index() - 1):
-            raise Unsupported(f"call of the local value '{f.id}'", node.span)
-        defn = self.nested_defs.get(t[1])
-        if defn is None:
-            raise Unsupported(f"call of '{f.id}' before its definition", node.span)
-        free = tuple(sorted({n.id for n in ir.walk(defn.body) if isinstance(n, ir.Name)
-                             and n.scope is Scope.LOCAL and n.depth >= 1}))
-        if any(isinstance(n, ir.Name) and n.scope is Scope.LOCAL and n.depth > 1 for n in ir.walk(defn.body)):
-            raise Unsupported("nested function reading two scopes up", node.span)
-        fscope = self.scopes[self._fn_index()]
-        freecodes, freetypes = [], []
-        for name in free:
-            ftype = self.types.get(f"{fscope.prefix}:{name}")
-            if name in self.nested_defs or isinstance(ftype, tuple) and ftype[0] == "FN":
-                raise Unsupported("nested function calling another nested function", node.span)
-            if ftype is None:
-                if self.final:
-                    raise Unsupported(f"'{name}' may be read before it is assigned", node.span)
-                ftype = "i"
-            if name not in fscope.names:
-                fscope.names[name] = f"{fscope.prefix}_{len(fscope.names)}"
-            freecodes.append(fscope.names[name])
-            freetypes.append(ftype)
-        codes, types = self._bind_user(node, defn)
-        ident, ret = self.mod.nested(defn, tuple(types), free, tuple(freetypes), node.span)
-        args = codes + freecodes
-        return f"{ident}({', '.join(args)}{', ' if args else ''}st)", ret
-
-    def _fn_index(self) -> int:
-        """Index of this function's own scope in the scope stack (after a closure proxy)."""
-        return 1 if self.free else 0
-
-    def _bind_user(self, node, defn: ir.FunctionDef):
-        params = defn.params
-        if len(node.args) > len(params):
-            raise Unsupported("too many arguments", node.span)
-        bound = {p.name: a for p, a in zip(params, node.args)}
-        for k in node.keywords:
-            if k.name in bound or not any(p.name == k.name for p in params):
-                raise Unsupported("bad keyword argument", node.span)
-            bound[k.name] = k.value
-        codes, types = [], []
-        for p in params:
-            if p.name in bound:
-                c, t = self.expr(bound[p.name])
-            elif p.default is not None and isinstance(p.default, ir.Const) and type(p.default.value) in (int, float, bool):
-                c, t = _lit(p.default.value), _num_type(p.default.value)
-            else:
-                raise Unsupported(f"argument {p.name} of {defn.name}", node.span)
-            codes.append(c)
-            types.append("E" if t == "S" else t)
-        return codes, types
-
-    def _user_call(self, node, defn: ir.FunctionDef) -> tuple[str, str]:
-        codes, types = self._bind_user(node, defn)
-        ident, ret = self.mod.function(defn.name, tuple(types), node.span)
-        return f"{ident}({', '.join(codes)}{', ' if codes else ''}st)", ret
-
-
-def _pure(node) -> bool:
-    """Expressions that cannot raise: names, constants, frame fields, + - * of those."""
-    if isinstance(node, (ir.Name, ir.Const)):
-        return True
-    if isinstance(node, ir.Attribute):
-        return _pure(node.value)
-    if isinstance(node, ir.BinOp) and node.op in (Op.ADD, Op.SUB, Op.MUL):
-        return _pure(node.left) and _pure(node.right)
-    return False
