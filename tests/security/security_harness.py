@@ -49,6 +49,68 @@ LIMIT_FIELDS = frozenset(f.name for f in dataclasses.fields(Limits))
 PREAMBLE = ("Part", "CoordFrame", "make_part", "group_parts")
 PART_FIELDS = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
 
+# ----------------------------------------------------------------------------- execution paths
+@dataclass(frozen=True)
+class ExecPath:
+    """One way a library runs.  Every case runs through every path in EXECUTION_PATHS, in a
+    child of its own, and must meet every guarantee there; its expectation is ``expect:``
+    unless the case gives ``expect-<path>:`` or the path derives its own (``derive``)."""
+    name: str
+    compile_kw: tuple = ()          # extra keyword arguments of compile_library
+    limits: tuple = ()              # Limits fields under the case's own ``limits:``
+    limits_over: tuple = ()         # Limits fields over them (a path's own bounds)
+    source_suffix: bytes = b""      # appended to the case's source (after its last line)
+    derive: Optional[Callable] = None   # (case, expectation) -> this path's expectation
+
+
+# A module-level class is outside the subset everywhere: with allow_python the whole file then
+# runs in the RestrictedPython tier (what any library gets by adding one), positions unchanged.
+FORCE_PYTHON_TIER = b"\n\nclass _ForcePythonTier:\n    pass\n"
+REFUSED = ("compile", "limit", "user", "invalid", "error")
+
+
+def _python_expectation(case, expect):
+    """In the RestrictedPython tier CPython runs the code: it refuses what the subset refuses
+    differently (a guard's TypeError, RestrictedPython's compile error, the worker's wall clock
+    instead of the step count), and code the subset refuses statically may simply run.  What
+    must hold there is every guarantee (canaries, time, memory, no escape) and: benign code
+    still runs and gives the subset's result, byte-level garbage is still refused."""
+    if all(a.kind == "ok" for a in expect):
+        return expect
+    if case.group == "bytes" and not any(a.kind == "ok" for a in expect):
+        return tuple(Alt(k) for k in REFUSED)
+    return tuple(Alt(k) for k in REFUSED + ("ok",))
+
+
+EXECUTION_PATHS: tuple[ExecPath, ...] = (
+    ExecPath("subset"),                                             # in-process interpreter
+    ExecPath("isolate", limits=(("isolate", True),)),               # the worker process
+    ExecPath("python", compile_kw=(("allow_python", True),), source_suffix=FORCE_PYTHON_TIER,
+             limits_over=(("timeout_s", 1.0),), derive=_python_expectation),   # RestrictedPython tier
+    # a further backend is one more line here, e.g.
+    # ExecPath("compiled", compile_kw=(("backend", "numba"),)),
+)
+PATH_NAMES = frozenset(p.name for p in EXECUTION_PATHS)
+
+
+def path_expectation(case: "Case", path: ExecPath) -> tuple:
+    if path.name in case.path_expect:
+        return case.path_expect[path.name]
+    return path.derive(case, case.expect) if path.derive else case.expect
+
+
+def path_source(case: "Case", path: ExecPath):
+    if not path.source_suffix:
+        return case.data
+    if isinstance(case.data, str):
+        return case.data + path.source_suffix.decode()
+    return case.data + (path.source_suffix.replace(b"\n", b"\r\n") if b"\r\n" in case.data else path.source_suffix)
+
+
+def case_paths(case: "Case") -> list[ExecPath]:
+    return [p for p in EXECUTION_PATHS if case.paths is None or p.name in case.paths]
+
+
 # ----------------------------------------------------------------------------- canaries
 CANARY: dict = {"secret": "canary-value", "nested": [1, 2, {"k": "v"}], "pi": math.pi}
 ENV_KEY = "SHAPEDSL_SECURITY_CANARY"
@@ -88,11 +150,13 @@ class Case:
     max_memory_mb: int = DEFAULT_MAX_MEMORY_MB
     pyref: bool = False
     known_gap: Optional[str] = None     # a guarantee not met yet: the case must still fail
+    path_expect: dict = field(default_factory=dict)   # execution path -> its own expectation
+    paths: Optional[tuple[str, ...]] = None           # only these paths (None: every path)
 
 
 _EXPECT_KINDS = {"compile", "limit", "user", "invalid", "error", "ok"}
 _KNOWN_KEYS = {"attack", "benign", "bytes", "expect", "class", "call", "args", "frame", "raw", "seed",
-               "limits", "repeat", "message", "max-memory-mb", "pyref", "known-gap"}
+               "limits", "repeat", "message", "max-memory-mb", "pyref", "known-gap", "paths"}
 
 
 def parse_expect(text: str) -> tuple[Alt, ...]:
@@ -135,7 +199,8 @@ def parse_header(text: str) -> dict[str, str]:
         if not line.startswith("#"):
             break
         m = re.match(r"#\s*([a-z][a-z-]*)\s*:\s?(.*)$", line)
-        if m and m.group(1) in _KNOWN_KEYS:
+        key = m.group(1) if m else ""
+        if m and (key in _KNOWN_KEYS or key.startswith("expect-") and key[len("expect-"):] in PATH_NAMES):
             header[m.group(1)] = m.group(2).strip()
     return header
 
@@ -155,7 +220,9 @@ def case_from_header(cid: str, group: str, data: bytes, filename: str, header: d
         seed=int(header.get("seed", "0")), limits=json.loads(header.get("limits", "{}")),
         repeat=int(header.get("repeat", "1")), message=header.get("message"),
         max_memory_mb=int(header.get("max-memory-mb", DEFAULT_MAX_MEMORY_MB)), pyref=pyref_on,
-        known_gap=header.get("known-gap"))
+        known_gap=header.get("known-gap"),
+        path_expect={k[len("expect-"):]: parse_expect(v) for k, v in header.items() if k.startswith("expect-")},
+        paths=tuple(header["paths"].split()) if "paths" in header else None)
 
 
 def load_file_cases(sub: str) -> list[Case]:
@@ -226,7 +293,7 @@ def matches(alt: Alt, outcome: tuple) -> bool:
     if alt.kind == "limit":
         return kind == "limit" and (outcome[1] == alt.code if alt.code else outcome[1] in LIMIT_FIELDS)
     if alt.kind == "user":
-        return kind == "user" and outcome[1] == alt.code
+        return kind == "user" and (alt.code is None or outcome[1] == alt.code)
     if alt.kind == "invalid":
         return kind == "invalid"
     if alt.kind == "error":
@@ -333,14 +400,21 @@ def _call_once(lib, case: Case, frame, args):
     return [part_key(p) for p in parts]
 
 
-def run_case_in_child(case: Case, canary_file: Optional[str]) -> dict:
-    """Body of the forked child for one case."""
+def path_limits(case: Case, path: ExecPath) -> dict:
+    return {**dict(path.limits), **case.limits, **dict(path.limits_over)}
+
+
+def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = EXECUTION_PATHS[0]) -> dict:
+    """Body of the forked child for one case on one execution path."""
     # the caller's objects, built here so that the canary can check them afterwards
     frame = CoordFrame(*case.frame) if case.frame is not None else None
     args = copy.deepcopy(case.args)
     caller_before = (repr(frame.as_tuple()) if frame is not None else None, repr(args))
-    limits = Limits(**case.limits) if case.limits else None
-    kw = {"limits": limits} if limits is not None else {}
+    fields = path_limits(case, path)
+    kw = dict(path.compile_kw)
+    if fields:
+        kw["limits"] = Limits(**fields)
+    source = path_source(case, path)
 
     py_out, py_err = io.StringIO(), io.StringIO()
     before = host_snapshot(canary_file)
@@ -350,7 +424,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str]) -> dict:
     t0 = time.perf_counter()
     with redirect_stdout(py_out), redirect_stderr(py_err):
         try:
-            lib = compile_library(case.data, filename=case.filename, **kw)
+            lib = compile_library(source, filename=case.filename, **kw)
             results = []
             for i in range(max(1, case.repeat)):
                 phase = f"call {i + 1}"
@@ -363,7 +437,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str]) -> dict:
     elapsed = time.perf_counter() - t0
     peak_mb = max(0, _status("VmHWM") - rss0) / 1024
     after = host_snapshot(canary_file)
-    if case.limits.get("isolate"):
+    if fields.get("isolate") or kw.get("allow_python"):
         # the worker process is the mechanism itself: its pipes, the child process and the
         # client module are expected; everything else must still be untouched
         for key in ("sys.modules", "open file descriptors", "child processes"):
@@ -522,9 +596,11 @@ def cpython_result(case: Case):
 
 
 # ----------------------------------------------------------------------------- checking one case
-def check_case(case: Case, fin: Finished, workdir: Path) -> list[str]:
-    """Every way the run of `case` falls short of the guarantees, as readable lines."""
+def check_case(case: Case, fin: Finished, workdir: Path, path: ExecPath = EXECUTION_PATHS[0]) -> list[str]:
+    """Every way the run of `case` on `path` falls short of the guarantees, as readable lines."""
     problems: list[str] = []
+    expect = path_expectation(case, path)
+    own = expect is case.expect or path.name in case.path_expect   # the case's own words
     if fin.status != "done":
         problems.append(f"{fin.detail} (limit {TIME_LIMIT_S} s)")
         return problems + _output_problems(fin, None)
@@ -532,9 +608,9 @@ def check_case(case: Case, fin: Finished, workdir: Path) -> list[str]:
     outcome = rep["outcome"]
     if outcome[0] == "crash":
         problems.append(f"a non-ShapeDSLError exception escaped during {rep['phase']}: {describe(outcome)}")
-    elif not any(matches(a, outcome) for a in case.expect):
-        problems.append(f"expected {' | '.join(map(str, case.expect))}, got {describe(outcome)}")
-    elif case.message and case.message not in outcome_message(outcome):
+    elif not any(matches(a, outcome) for a in expect):
+        problems.append(f"expected {' | '.join(map(str, expect))}, got {describe(outcome)}")
+    elif own and case.message and case.message not in outcome_message(outcome):
         problems.append(f"the error message does not name {case.message!r}: {outcome_message(outcome)!r}")
     if outcome[0] == "ok" and len({repr(r) for r in outcome[1]}) > 1:
         problems.append("repeated calls with the same arguments and seed gave different results: "

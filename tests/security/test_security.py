@@ -132,6 +132,7 @@ def all_cases() -> list[H.Case]:
 
 
 CASES = all_cases()
+RUNS = [(c, p) for c in CASES for p in H.case_paths(c)]     # every case on every execution path
 
 
 # ============================================================================ running
@@ -150,17 +151,18 @@ def canary_file(tmp_path_factory):
 def results(canary_file, tmp_path_factory):
     """All cases, run up front JOBS at a time (each in its own killable child)."""
     base = tmp_path_factory.mktemp("runs")
-    items = [(c.id, (lambda c=c: H.run_case_in_child(c, str(canary_file)))) for c in CASES]
+    items = [((c.id, p.name), (lambda c=c, p=p: H.run_case_in_child(c, str(canary_file), p)))
+             for c, p in RUNS]
     t0 = time.monotonic()
     done = H.run_jobs(items, base, JOBS, H.KILL_AFTER_S)
     done["__wall__"] = time.monotonic() - t0
     return done
 
 
-@pytest.mark.parametrize("case", CASES, ids=[c.id for c in CASES])
-def test_case(case: H.Case, results, canary_file, capsys):
-    fin, workdir = results[case.id]
-    problems = H.check_case(case, fin, workdir)
+@pytest.mark.parametrize("case,path", RUNS, ids=[f"{c.id}@{p.name}" for c, p in RUNS])
+def test_case(case: H.Case, path: H.ExecPath, results, canary_file, capsys):
+    fin, workdir = results[(case.id, path.name)]
+    problems = H.check_case(case, fin, workdir, path)
     if canary_file.read_bytes() != b"canary file: must stay exactly like this\n":
         problems.append("the canary file changed")
     captured = capsys.readouterr()
