@@ -10,12 +10,19 @@ attributes), guarded iteration and unpacking, a write guard that allows writes o
 and dicts made by the run and to instances of classes the run defined, safe built-ins only,
 imports limited to read-only ``typing``/``math``/``random`` facades, and a per-call seeded
 ``random`` generator.  Names with one leading underscore (``_helper``) are allowed, as in the
-subset; dunder names stay forbidden.
+subset; dunder names stay forbidden, and so does every name RestrictedPython itself uses (its
+guards ``_write_``, ``_getattr_``, ..., its temporaries ``_tmp0``, ``_print``), in any position:
+a library that could bind one would replace a guard.  Every call gets new globals and its own
+Part and CoordFrame classes, so nothing one call (or library) does is visible to another.
 """
 from __future__ import annotations
 
+import ast
+import inspect
 import math
 import operator
+import re
+import sys
 import random as _random
 import types
 import typing
@@ -26,13 +33,39 @@ from RestrictedPython.Guards import guarded_iter_unpack_sequence, guarded_unpack
 from RestrictedPython.PrintCollector import PrintCollector
 
 from shapedsl import pyref
+from shapedsl.ops import bounded_round
+
+
+def _names_restricted_python_emits() -> frozenset:
+    """Every name the RestrictedPython transformer writes into the code it produces
+    (``ast.Name("_getattr_", ...)`` and the like), read from its own source, so that a guard a
+    later RestrictedPython adds is reserved without a change here."""
+    import RestrictedPython.transformer as T
+    names = set()
+    for node in ast.walk(ast.parse(inspect.getsource(T))):
+        if isinstance(node, ast.Call) and node.args and isinstance(node.args[0], ast.Constant) \
+                and isinstance(node.args[0].value, str) and getattr(node.func, "attr", getattr(node.func, "id", "")) == "Name":
+            names.add(node.args[0].value)
+    return frozenset(n for n in names if n.startswith("_"))
+
+
+# names of RestrictedPython's protocol: what it emits, what its guards are called (any
+# `_name_`), its temporaries (`_tmp<N>`), and every underscore name the tier's globals define
+_RESERVED_SHAPE = re.compile(r"_.*_|_tmp\d*|_print")
+
+
+def is_reserved(name: str) -> bool:
+    return name in RESERVED_NAMES or _RESERVED_SHAPE.fullmatch(name) is not None
 
 
 class _Policy(RestrictingNodeTransformer):
-    """RestrictedPython's policy, but `_helper` names are fine (dunders are not)."""
+    """RestrictedPython's policy, but `_helper` names are fine (dunders and RestrictedPython's
+    own names are not)."""
 
     def check_name(self, node, name, allow_magic_methods=False):
         if name and name.startswith("_") and not name.startswith("__") and name != "_":
+            if is_reserved(name):
+                self.error(node, f'"{name}" is a name RestrictedPython reserves for its guards.')
             return
         return super().check_name(node, name, allow_magic_methods)
 
@@ -42,8 +75,45 @@ class RestrictedCompileError(Exception):
 
 
 def compile_source(source: str, filename: str):
-    result = compile_restricted_exec(source, filename, policy=_Policy)
-    return result
+    try:
+        return compile_restricted_exec(source, filename, policy=_Policy)
+    except RecursionError:
+        pass
+    # RestrictedPython's transformer recurses a few Python frames per AST level: a chain of a
+    # few hundred operators (which the subset's loader accepts, up to max_expr_terms) exceeds
+    # the default recursion limit.  Python-to-Python calls do not grow the C stack (3.11+), so
+    # a higher limit for this one compile is safe; past it, a clean error
+    old = sys.getrecursionlimit()
+    sys.setrecursionlimit(max(old, RP_RECURSION_LIMIT))
+    try:
+        return compile_restricted_exec(source, filename, policy=_Policy)
+    except RecursionError:
+        line = _deepest_line(source)
+        return types.SimpleNamespace(code=None, warnings=(), used_names={}, errors=(
+            f"Line {line}: expression nested too deep for the RestrictedPython tier "
+            "(split it into several statements)",))
+    finally:
+        sys.setrecursionlimit(old)
+
+
+RP_RECURSION_LIMIT = 20_000
+
+
+def _deepest_line(source: str) -> int:
+    """The line of the most deeply nested node (walked without recursion)."""
+    try:
+        tree = ast.parse(source)
+    except (SyntaxError, ValueError, RecursionError, MemoryError):
+        return 1
+    best, line = -1, 1
+    stack = [(tree, 0, 1)]
+    while stack:
+        node, depth, at = stack.pop()
+        at = getattr(node, "lineno", at)
+        if depth > best:
+            best, line = depth, at
+        stack.extend((c, depth + 1, at) for c in ast.iter_child_nodes(node))
+    return line
 
 
 _MATH_NAMES = ("sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
@@ -98,8 +168,9 @@ def make_globals(seed: int, user_classes: set) -> dict:
         "min": min, "max": max, "sum": sum, "any": any, "all": all, "sorted": sorted,
         "reversed": reversed, "list": list, "tuple": tuple, "dict": dict, "enumerate": enumerate,
         "zip": zip, "map": map, "filter": filter, "print": lambda *a, **k: None,
+        "round": bounded_round,       # CPython's round(7, -10**18) runs for hours
     })
-    ref = pyref.namespace()
+    ref = pyref.namespace(fresh_classes=True)
     return {
         "__builtins__": builtins, "__name__": "shapedsl_restricted", "__metaclass__": type,
         "_getattr_": safer_getattr, "_getitem_": default_guarded_getitem,
@@ -121,3 +192,7 @@ def run_function(code, name: str, args: list, kwargs: dict, seed: int):
         raise NameError(f"no function {name!r}")
     args = [g["CoordFrame"](*a["frame"]) if isinstance(a, dict) and set(a) == {"frame"} else a for a in args]
     return fn(*args, **kwargs)
+
+
+RESERVED_NAMES = _names_restricted_python_emits() | frozenset(
+    k for k in make_globals(0, set()) if k.startswith("_"))
