@@ -31,13 +31,20 @@ from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
+from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
 _ARITH = {Op.ADD: "+", Op.SUB: "-", Op.MUL: "*", Op.DIV: "/", Op.FLOORDIV: "//", Op.MOD: "%"}
 _CMP = {Op.EQ: "==", Op.NE: "!=", Op.LT: "<", Op.LE: "<=", Op.GT: ">", Op.GE: ">=", Op.IN: "in",
         Op.NOT_IN: "not in", Op.IS: "is", Op.IS_NOT: "is not"}
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
-_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+_IMMUTABLE = (int, float, str, bool, type(None), CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+
+
+def _constant(value) -> bool:
+    """A global or default that no call can change (a tuple only if its whole graph is frozen:
+    a list inside it is restored per call, so it must be read afresh)."""
+    return isinstance(value, _IMMUTABLE) or type(value) is tuple and is_frozen(value)
 
 
 class Unsupported(Exception):
@@ -359,7 +366,7 @@ class FunctionCompiler:
         if node.id not in self.globals:
             raise Unsupported(f"global '{node.id}' is not bound when the function is compiled")
         value = self.globals[node.id]
-        if isinstance(value, _IMMUTABLE):
+        if _constant(value):
             return self.k(value)
         t = self.tmp()
         self.emit(f"{t} = _G[{self.k(node.id)}]")    # lists and dicts are restored per call
@@ -385,8 +392,8 @@ class FunctionCompiler:
             floats = type(ka) is float or a in self.floats
         numbers = ka is not None or kb is not None or floats
         guard = None                       # None: no native path; "": native always
-        if floats and op in _ARITH:
-            guard = ""
+        if floats and op in _ARITH and (op is not Op.MOD or type(ka) is float or a in self.floats):
+            guard = ""             # (`fmt % 1.5` with a str fmt formats: it must go through apply)
         elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
             guard = ""
         elif op is Op.ADD and numbers and not inplace:
@@ -511,7 +518,8 @@ class FunctionCompiler:
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
-        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice:")
+        # a dict hashes its key in C: a container key goes through rt.subscript (key_check)
+        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice and (_type({v}) is not _dict or _type({i}) not in _CONT):")
         with self.block():
             self.raising(f"{t} = {v}[{i}]", node.span)
         self.emit(f"else: {t} = rt.subscript({v}, {i}, {self.k(node.span)})")
@@ -543,7 +551,7 @@ class FunctionCompiler:
         for kn, vn in zip(node.keys, node.values):
             key, value = self.ex(kn), self.ex(vn)
             if type(kn) is not ir.Const:
-                self.emit(f"if _type({key}) in _CONT: rt.deep_check({key})")
+                self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
             self.raising(f"{t}[{key}] = {value}", kn.span)
         return t
 
@@ -679,7 +687,7 @@ class FunctionCompiler:
             v = bound[p.name]
             if isinstance(v, _Arg):
                 args.append(vals[v.i])
-            elif isinstance(v, _IMMUTABLE):
+            elif _constant(v):
                 args.append(self.k(v))
             else:                                  # a list or dict default: restored per call
                 args.append(f"{self.k(target)}.defaults[{i - n_required}]")
@@ -739,6 +747,7 @@ class FunctionCompiler:
                 elif node.kind is ir.CompKind.DICT:
                     key = self.ex(node.elt)
                     value = self.ex(node.value)
+                    self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
                     self.raising(f"{out}[{key}] = {value}", node.span)
                 elif node.kind is ir.CompKind.LIST:
                     self.emit(f"{out}.append({self.ex(node.elt)})")

@@ -30,6 +30,7 @@ from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
@@ -294,7 +295,7 @@ class Library:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
-        self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
+        self._loaded: Optional[ModuleSnapshot] = None   # see _snapshot
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
@@ -306,6 +307,7 @@ class Library:
                 info = dataclasses.replace(info, tier=tiers.PYTHON)
             self.functions[name] = info
         self.diagnostics += tuple(extra)
+        self._snapshot()          # the state every call (and Valid options entry) starts from
 
     def __repr__(self) -> str:
         return f"<shapedsl.Library {self.filename}: {', '.join(self.functions)}>"
@@ -364,24 +366,18 @@ class Library:
         from shapedsl.sampling import sample
         return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame))
 
-    def _snapshot(self):
-        # which globals and defaults are mutable is fixed at load (only module-level code binds
-        # globals), so the common case, none, costs nothing per call
-        if self._mutable is None:
-            g = self.state.globals
-            self._mutable = ([k for k, v in g.items() if isinstance(v, (list, dict))],
-                             [f for f in g.values() if isinstance(f, UserFunction)
-                              and any(isinstance(d, (list, dict)) for d in f.defaults)])
-        names, fns = self._mutable
-        return ({k: copy_in(self.state.globals[k]) for k in names},
-                [(f, tuple(copy_in(d) for d in f.defaults)) for f in fns])
+    def _snapshot(self) -> ModuleSnapshot:
+        """The module state as loaded (taken before the first call can change it): this
+        module's globals, those of the modules its functions come from (imports, the prelude),
+        and every function's defaults, the whole value graph of each."""
+        if self._loaded is None:
+            fns = [f for f in self.state.globals.values() if isinstance(f, UserFunction)]
+            spaces = {id(g): g for g in [self.state.globals] + [f.module.globals for f in fns]}
+            self._loaded = ModuleSnapshot(list(spaces.values()), fns, self.limits.value_depth)
+        return self._loaded
 
-    def _restore(self, saved) -> None:
-        mutable, defaults = saved
-        for k, v in mutable.items():
-            self.state.globals[k] = copy_in(v)
-        for f, d in defaults:
-            f.defaults = tuple(copy_in(x) for x in d)
+    def _restore(self, saved: ModuleSnapshot) -> None:
+        saved.restore()
 
     def call(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
              **kwargs) -> list[Part]:
@@ -416,8 +412,15 @@ class Library:
             return None
         values = {p.name: p.default for p in info.signature.params if p.has_default}
         values.update(params)
+        # like a call: under the limits, and the module as loaded afterwards (an entry that
+        # appends to a module list must not change later calls)
+        saved = self._snapshot()
         interp = Interpreter(self.limits)
-        return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options") for e in info.valid_options_ir]
+        try:
+            return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options")
+                    for e in info.valid_options_ir]
+        finally:
+            self._restore(saved)
 
 
 def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, diags: list) -> FunctionInfo:
@@ -427,6 +430,8 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     params = []
     for i, p in enumerate(defn.params):
         default = next(defaults) if i >= n_required else NO_DEFAULT
+        if default is ir.UNKNOWN_DEFAULT:
+            default = NO_DEFAULT
         pdoc = doc.params.get(p.name) if doc else None
         params.append(ParamInfo(p.name, p.type, p.annotation, default,
                                 pdoc.options if pdoc and p.type is T.STR else (),
