@@ -13,7 +13,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
-from shapedsl.ops import LimitExceeded, check_int, check_size
+from shapedsl.ops import LimitExceeded, bounded_round, check_int, check_size
 from shapedsl.values import CoordFrame, Part
 
 
@@ -120,7 +120,7 @@ def _len(rt, args, kwargs):
 
 def _round(rt, args, kwargs):
     _only(kwargs, ("ndigits",), "round")
-    return check_int(round(*args, **kwargs), rt.limits)
+    return check_int(bounded_round(*args, **kwargs), rt.limits)
 
 
 def _int(rt, args, kwargs):
@@ -212,7 +212,15 @@ def _reversed(rt, args, kwargs):
 
 def _dict(rt, args, kwargs):
     if args:
-        args = (iterate(rt, args[0]),) + tuple(args[1:])
+        src = args[0]
+        if type(src) is dict:
+            keys = src.keys()               # hashed already; a copy reuses the hashes
+        else:
+            src = list(iterate(rt, src))
+            keys = [p[0] for p in src if type(p) in (list, tuple) and len(p) == 2]
+        for k in keys:
+            rt.key_check(k)
+        args = (src,) + tuple(args[1:])
     return check_size(dict(*args, **kwargs), rt.limits)
 
 
@@ -424,7 +432,18 @@ def _m_grow(name):
 def _m_sort(rt, recv, args, kwargs):
     _only(kwargs, ("key", "reverse"), "sort")
     rt.charge(len(recv))
+    for item in recv:                 # comparisons walk nested values in C: walk them first
+        rt.deep_check(item)
     return recv.sort(*args, **_key(rt, kwargs))
+
+
+def _m_keyed(name):
+    """``dict.get`` / ``dict.pop``: the key is hashed (and compared) in C."""
+    def impl(rt, recv, args, kwargs):
+        if args:
+            rt.key_check(args[0])
+        return getattr(recv, name)(*args, **kwargs)
+    return impl
 
 
 def _m_replace(rt, recv, args, kwargs):
@@ -467,8 +486,8 @@ METHODS: dict[type, dict[str, Callable]] = {
            "copy": _m_charged("copy"), "reverse": _m_charged("reverse"), "sort": _m_sort,
            "remove": _m_charged("remove"), "clear": _m_call("clear")},
     tuple: {"index": _m_charged("index"), "count": _m_charged("count")},
-    dict: {"get": _m_call("get"), "keys": _m_call("keys"), "values": _m_call("values"),
-           "items": _m_call("items"), "copy": _m_charged("copy"), "pop": _m_call("pop"),
+    dict: {"get": _m_keyed("get"), "keys": _m_call("keys"), "values": _m_call("values"),
+           "items": _m_call("items"), "copy": _m_charged("copy"), "pop": _m_keyed("pop"),
            "clear": _m_call("clear")},
 }
 METHOD_NAMES = frozenset(n for table in METHODS.values() for n in table)

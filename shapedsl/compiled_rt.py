@@ -76,7 +76,7 @@ _BASE = {
     "_LE": LimitExceeded, "_AE": AttributeError, "_unbound": unbound_error, "_apply": apply, "_check_int": check_int,
     "_check_size": check_size, "_type": type, "_len": len, "_iter": iter, "_slice": slice,
     "_format": format, "_sjoin": "".join, "_int": int, "_float": float, "_str": str, "_list": list,
-    "_tuple": tuple, "_NUM": (int, float), "_CONT": (list, tuple, dict), "_ALLOC": (list, tuple, dict, str),
+    "_tuple": tuple, "_dict": dict, "_NUM": (int, float), "_CONT": (list, tuple, dict), "_ALLOC": (list, tuple, dict, str),
     "_INDEXABLE": (list, tuple, dict, str), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
 }

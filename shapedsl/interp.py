@@ -191,7 +191,7 @@ class Interpreter:
         except RecursionError:
             raise ResourceLimitError("call_depth", "nesting too deep at run time", self.span) from None
         except MemoryError:
-            raise ResourceLimitError("memory", "out of memory", self.span) from None
+            raise ResourceLimitError("memory_mb", "out of memory", self.span) from None
 
     def init_module(self, module: ir.Module, globals_: dict) -> ModuleState:
         """Bind a module's functions and evaluate its constants, in source order."""
@@ -403,6 +403,8 @@ class Interpreter:
         """``container[index] = value``: lists and dicts only."""
         try:
             if type(container) is list or type(container) is dict:
+                if type(container) is dict:
+                    self.key_check(index)
                 container[index] = value
                 if type(container) is dict:
                     check_size(container, self.limits)
@@ -483,6 +485,13 @@ class Interpreter:
             for item in (list(v.keys()) + list(items)) if type(v) is dict else items:
                 if type(item) in _CONTAINERS:
                     stack.append((item, depth + 1))
+
+    def key_check(self, key) -> None:
+        """A value CPython is about to hash and compare as a dict key (``d[k]``, ``d.get(k)``,
+        a dict display or comprehension, ``dict(pairs)``): a tuple doubled 60 times hashes for
+        ever in C, so its graph is charged first."""
+        if type(key) in _CONTAINERS:
+            self.deep_check(key)
 
     def e_UnaryOp(self, node: ir.UnaryOp):
         v = self.eval(node.operand)
@@ -576,6 +585,8 @@ class Interpreter:
         try:
             if isinstance(value, (Part, CoordFrame, B.Builtin, B.Facade, UserFunction)):
                 raise TypeError(f"'{type(value).__name__}' object is not subscriptable")
+            if type(value) is dict:
+                self.key_check(index)
             result = value[index]
         except _PY_ERRORS as exc:
             raise _pyerr(exc, span) from None
@@ -598,7 +609,7 @@ class Interpreter:
         for k, v in zip(node.keys, node.values):
             key = self.eval(k)
             value = self.eval(v)
-            self.deep_check(key)
+            self.key_check(key)
             try:
                 out[key] = value
             except _PY_ERRORS as exc:
@@ -618,6 +629,7 @@ class Interpreter:
         out: Any = {} if node.kind is ir.CompKind.DICT else []
         for item in self._produce(node, first_iter, scope):
             if node.kind is ir.CompKind.DICT:
+                self.key_check(item[0])
                 try:
                     out[item[0]] = item[1]
                 except _PY_ERRORS as exc:

@@ -8,7 +8,6 @@ for the numba generator), and its differential tests hold it to this table.
 from __future__ import annotations
 
 import operator
-import re
 from dataclasses import dataclass
 from enum import Enum
 from typing import Any, Callable
@@ -144,17 +143,62 @@ def _precheck(op: Op, a, b, limits: Limits) -> None:
                                     f"concatenation would make {la + lb} elements (limit {cap})")
 
 
-_PRINTF = re.compile(r"%[-+ #0]*(\*|\d+)?(?:\.(\*|\d+))?")
+def printf_fields(fmt: str):
+    """The (width, precision) texts of every conversion of a %-format, read as CPython's
+    parser reads it: a ``(key)`` with nested brackets, flags, width, precision, a length
+    modifier, the conversion character (``%%`` is a conversion too)."""
+    i, n = 0, len(fmt)
+    while True:
+        i = fmt.find("%", i)
+        if i < 0:
+            return
+        i += 1
+        if i < n and fmt[i] == "(":
+            depth, i = 1, i + 1
+            while i < n and depth:
+                depth += {"(": 1, ")": -1}.get(fmt[i], 0)
+                i += 1
+        while i < n and fmt[i] in "-+ #0":
+            i += 1
+        fields = []
+        for lead in ("", "."):
+            if lead:
+                if i >= n or fmt[i] != ".":
+                    fields.append(None)
+                    break
+                i += 1
+            j = i + 1 if i < n and fmt[i] == "*" else i
+            while j < n and fmt[j].isdigit():
+                j += 1
+            fields.append(fmt[i:j] or None)
+            i = j
+        while i < n and fmt[i] in "hlL":
+            i += 1
+        i += 1                                  # the conversion character
+        yield fields[0], fields[1]
 
 
 def _check_printf(fmt: str, args, limits: Limits) -> None:
-    """`"%9999999d" % x` would build a huge string before any size check: refuse it first."""
-    for m in _PRINTF.finditer(fmt):
-        for width in m.groups():
+    """`"%9999999d" % x` (also `"%(k)9999999d" % {...}` and huge precisions) would build a
+    huge string before any size check: refuse it first."""
+    for fields in printf_fields(fmt):
+        for width in fields:
             if width == "*":
                 raise TypeError("shapedsl: computed widths (*) in %-formatting are not supported")
             if width is not None and (len(width) > 7 or int(width) > limits.string_length):
                 raise LimitExceeded("string_length", f"%-format field width {width} is too large")
+
+
+def bounded_round(*args, **kwargs):
+    """``round`` as CPython computes it, in bounded time.  CPython rounds an int to
+    ``ndigits < 0`` by computing ``10 ** -ndigits`` (hours for ``-10**18``); once that exceeds
+    ``2 * |x|`` every smaller ``ndigits`` gives 0, so it stops there: the same result."""
+    if len(args) + len(kwargs) == 2 and args and isinstance(args[0], int):
+        nd = kwargs["ndigits"] if kwargs else args[1]
+        floor = -(abs(args[0]).bit_length() + 2)
+        if type(nd) in (int, bool) and nd < floor:
+            return round(args[0], floor)
+    return round(*args, **kwargs)
 
 
 def apply(op: Op, args: tuple, limits: Limits, inplace: bool = False):
