@@ -39,6 +39,19 @@ class T(Enum):
 
 
 # ------------------------------------------------------------------ expressions
+class _UnknownDefault:
+    """The value of a default argument that did not lower (its error is reported): the
+    function stays in the module, so check lists it and the RestrictedPython tier runs it with
+    its real default; its signature shows the parameter as having no default."""
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "<default outside the subset>"
+
+
+UNKNOWN_DEFAULT = _UnknownDefault()
+
+
 @dataclass(frozen=True, slots=True)
 class Const:
     value: Any

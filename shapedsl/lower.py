@@ -275,7 +275,10 @@ class Lowerer(ExprLowerer):
                 raise self.err("SD101", ptok, "parameter without a default follows a parameter with a default")
             seen.add(pname)
             ann_text = self._annotation(ann)
-            default_ir = self.expr(default) if default is not None else None
+            try:
+                default_ir = self.expr(default) if default is not None else None
+            except _Fatal:      # reported; the function must not vanish (see ir.UNKNOWN_DEFAULT)
+                default_ir = ir.Const(ir.UNKNOWN_DEFAULT, self.span(default))
             params.append(ir.Param(pname, ann_text, _annotation_type(ann_text), default_ir, self.span(ptok)))
         stmts = list(_flatten(body.children)) if body.data == "suite" else [body]
         doc, doc_line = None, 0
