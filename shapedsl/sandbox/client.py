@@ -17,6 +17,7 @@ from shapedsl.diagnostics import (InvalidOutputError, ResourceLimitError, ShapeD
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 
 MAX_ANSWER = 8 * 1024 * 1024
+STARTUP_S = 60.0          # interpreter start + imports of a fresh worker
 
 
 def _rlimits(memory_mb: int):
@@ -52,24 +53,16 @@ class Worker:
             self.proc.wait()
             self.proc = None
 
-    def request(self, req: dict, timeout_s: float) -> dict:
-        if self.proc is None or self.proc.poll() is not None:
-            self.proc = self._start()
+    def _read_line(self, deadline: float, what: str) -> bytes:
+        """One answer line from the worker before ``deadline``; the worker is killed otherwise."""
         proc = self.proc
-        try:
-            proc.stdin.write((json.dumps(req) + "\n").encode())
-            proc.stdin.flush()
-        except BrokenPipeError:
-            self.kill()
-            raise ResourceLimitError("memory_mb", "the worker process died") from None
-        deadline = time.monotonic() + timeout_s + 1.0          # + worker start and import
         buf = bytearray()
         fd = proc.stdout.fileno()
         while not buf.endswith(b"\n"):
             left = deadline - time.monotonic()
             if left <= 0:
                 self.kill()
-                raise ResourceLimitError("timeout_s", f"call took longer than {timeout_s} s (worker killed)")
+                raise ResourceLimitError("timeout_s", f"{what} (worker killed)")
             ready, _, _ = select.select([fd], [], [], left)
             if not ready:
                 continue
@@ -82,6 +75,28 @@ class Worker:
             if len(buf) > MAX_ANSWER:
                 self.kill()
                 raise ResourceLimitError("parts", "the worker's answer is too large")
+        return bytes(buf)
+
+    def ensure_started(self) -> None:
+        if self.proc is None or self.proc.poll() is not None:
+            self.proc = self._start()
+            # the interpreter start and imports are not the call's time: the worker says when
+            # it is ready (a loaded machine can take seconds), then the call's deadline starts
+            if self._read_line(time.monotonic() + STARTUP_S, "the worker did not start") != b"ready\n":
+                self.kill()
+                raise ShapeDSLError("the worker did not start")
+
+    def request(self, req: dict, timeout_s: float) -> dict:
+        self.ensure_started()
+        proc = self.proc
+        try:
+            proc.stdin.write((json.dumps(req) + "\n").encode())
+            proc.stdin.flush()
+        except BrokenPipeError:
+            self.kill()
+            raise ResourceLimitError("memory_mb", "the worker process died") from None
+        buf = self._read_line(time.monotonic() + timeout_s + 1.0,      # + loading the library
+                              f"call took longer than {timeout_s} s")
         try:
             return json.loads(buf.decode("utf-8"))
         except ValueError:
@@ -92,11 +107,16 @@ class Worker:
 _WORKERS: dict[int, Worker] = {}
 
 
+def worker_for(limits: Limits) -> Worker:
+    """The worker process that serves calls under ``limits`` (one per memory limit)."""
+    return _WORKERS.setdefault(limits.memory_mb, Worker(limits.memory_mb))
+
+
 def call(mode: str, source: str, filename: str, function: str, args: list, kwargs: dict, seed: int,
          limits: Limits = DEFAULT_LIMITS, search_dirs: tuple = ()) -> list:
     """Run one call in the worker; returns a list of shapedsl Parts or raises the usual errors."""
     from shapedsl.values import CoordFrame, Part
-    worker = _WORKERS.setdefault(limits.memory_mb, Worker(limits.memory_mb))
+    worker = worker_for(limits)
     wire_args = [{"frame": list(a.as_tuple())} if isinstance(a, CoordFrame) else a for a in args]
     req = {"mode": mode, "source": source, "filename": filename, "function": function,
            "args": wire_args, "kwargs": kwargs, "seed": seed,

@@ -90,6 +90,13 @@ def handle(req: dict) -> dict:
 def main() -> None:
     out = sys.stdout
     sys.stdout = sys.stderr = open("/dev/null", "w")   # user code cannot write to the channel
+    # start-up before "ready" (a call's deadline excludes it): imports, the parser's tables and
+    # the prelude are built once here, not inside the first call
+    import shapedsl
+    import shapedsl.sandbox.restricted  # noqa: F401
+    shapedsl.compile_library("X = 1\n", "<warm-up>")
+    out.write("ready\n")
+    out.flush()
     for line in sys.stdin:
         try:
             answer = handle(json.loads(line))
