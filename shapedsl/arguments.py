@@ -52,7 +52,7 @@ def check_arguments(info, args: tuple | list, kwargs: dict) -> list[str]:
     warnings = []
     for p in params:
         if p.name not in given:
-            if not p.has_default:
+            if not p.has_default and not p.default_outside_subset:
                 raise _fail(info, p.name, f"parameter '{p.name}' has no default and is not given")
             continue
         v = given[p.name]

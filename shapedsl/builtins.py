@@ -210,16 +210,21 @@ def _reversed(rt, args, kwargs):
     return reversed(*args)
 
 
+def _key_checked_pairs(rt, pairs):
+    for p in pairs:
+        if type(p) in (list, tuple) and len(p) == 2:
+            rt.key_check(p[0])
+        yield p
+
+
 def _dict(rt, args, kwargs):
     if args:
         src = args[0]
         if type(src) is dict:
-            keys = src.keys()               # hashed already; a copy reuses the hashes
+            for k in src:                   # hashed already; a copy reuses the hashes
+                rt.key_check(k)
         else:
-            src = list(iterate(rt, src))
-            keys = [p[0] for p in src if type(p) in (list, tuple) and len(p) == 2]
-        for k in keys:
-            rt.key_check(k)
+            src = _key_checked_pairs(rt, iterate(rt, src))
         args = (src,) + tuple(args[1:])
     return check_size(dict(*args, **kwargs), rt.limits)
 

@@ -46,6 +46,9 @@ class ParamInfo:
     options: tuple[str, ...] = ()                 # enum options (str parameters)
     range: Optional[tuple[float, float]] = None   # documented range
     doc: Optional[str] = None
+    # a default the subset cannot evaluate (the RestrictedPython tier has the real one): the
+    # parameter shows no default, yet a call may leave it out
+    default_outside_subset: bool = False
 
     @property
     def has_default(self) -> bool:
@@ -252,6 +255,8 @@ def apply_python_tier(built: BuildResult) -> BuildResult:
     tier (they run in the worker process), if RestrictedPython accepts the file."""
     if built.module is None or not any(blocks_loading(d) for d in built.diagnostics):
         return built
+    if any(blocks_loading(d) and d.code < "SD200" for d in built.diagnostics):
+        return built           # bytes, loader limits and syntax: refused in every tier
     names = tiers.python_functions([d for d in built.diagnostics if blocks_loading(d)], built.defs, built.module)
     if names is None:      # an error outside every function (a class, say): all of it runs there
         names = set(built.defs)
@@ -430,12 +435,13 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     params = []
     for i, p in enumerate(defn.params):
         default = next(defaults) if i >= n_required else NO_DEFAULT
-        if default is ir.UNKNOWN_DEFAULT:
+        outside = default is ir.UNKNOWN_DEFAULT
+        if outside:
             default = NO_DEFAULT
         pdoc = doc.params.get(p.name) if doc else None
         params.append(ParamInfo(p.name, p.type, p.annotation, default,
                                 pdoc.options if pdoc and p.type is T.STR else (),
-                                pdoc.range if pdoc else None, pdoc.text if pdoc else None))
+                                pdoc.range if pdoc else None, pdoc.text if pdoc else None, outside))
     vo_ir = None
     if doc is not None and doc.valid_options is not None:
         vo_ir = _lower_valid_options(doc, defn, module, diags)

@@ -30,8 +30,8 @@ import typing
 from RestrictedPython import RestrictingNodeTransformer, compile_restricted_exec, safe_builtins
 from RestrictedPython.Eval import default_guarded_getitem, default_guarded_getiter
 from RestrictedPython.Guards import guarded_iter_unpack_sequence, guarded_unpack_sequence, safer_getattr
-from RestrictedPython.PrintCollector import PrintCollector
 
+from shapedsl import builtins as B
 from shapedsl import pyref
 from shapedsl.ops import bounded_round
 
@@ -79,6 +79,9 @@ def compile_source(source: str, filename: str):
         return compile_restricted_exec(source, filename, policy=_Policy)
     except RecursionError:
         pass
+    except (UnicodeError, ValueError) as exc:        # a lone surrogate in a str source, a NUL
+        return types.SimpleNamespace(code=None, warnings=(), used_names={},
+                                     errors=(f"Line 1: the source cannot be compiled: {exc}",))
     # RestrictedPython's transformer recurses a few Python frames per AST level: a chain of a
     # few hundred operators (which the subset's loader accepts, up to max_expr_terms) exceeds
     # the default recursion limit.  Python-to-Python calls do not grow the C stack (3.11+), so
@@ -116,12 +119,9 @@ def _deepest_line(source: str) -> int:
     return line
 
 
-_MATH_NAMES = ("sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh", "tanh",
-               "exp", "log", "log10", "log2", "pow", "fabs", "hypot", "radians", "degrees", "floor",
-               "ceil", "trunc", "copysign", "fmod", "isclose", "isfinite", "isinf", "isnan", "fsum",
-               "pi", "e", "tau", "inf", "nan")
-_RANDOM_NAMES = ("random", "uniform", "randint", "randrange", "choice", "choices", "shuffle", "sample",
-                 "gauss", "normalvariate", "triangular", "betavariate", "expovariate", "lognormvariate")
+# the same names as the subset's facades (one whitelist, in shapedsl.builtins)
+_MATH_NAMES = tuple(B.MATH.attrs)
+_RANDOM_NAMES = B._RANDOM_FUNCS
 
 
 class _Facade(types.SimpleNamespace):
@@ -139,6 +139,21 @@ def _facades(seed: int) -> dict:
 
 _INPLACE = {"+=": operator.iadd, "-=": operator.isub, "*=": operator.imul, "/=": operator.itruediv,
             "//=": operator.ifloordiv, "%=": operator.imod, "**=": operator.ipow}
+
+
+class _NoPrint:
+    """What ``print`` becomes (RestrictedPython rewrites it to ``_print._call_print``): as in
+    the subset it prints nothing, and it never turns its arguments into text (a nested aliased
+    list would take for ever; ``flush=True`` and ``file=`` are accepted)."""
+
+    def __init__(self, _getattr_=None):
+        pass
+
+    def _call_print(self, *objects, **kwargs):
+        return None
+
+    def __call__(self):
+        return ""
 
 
 def make_globals(seed: int, user_classes: set) -> dict:
@@ -176,7 +191,7 @@ def make_globals(seed: int, user_classes: set) -> dict:
         "_getattr_": safer_getattr, "_getitem_": default_guarded_getitem,
         "_getiter_": default_guarded_getiter, "_iter_unpack_sequence_": guarded_iter_unpack_sequence,
         "_unpack_sequence_": guarded_unpack_sequence, "_write_": write_guard,
-        "_inplacevar_": lambda op, x, y: _INPLACE[op](x, y), "_print_": PrintCollector,
+        "_inplacevar_": lambda op, x, y: _INPLACE[op](x, y), "_print_": _NoPrint,
         "_apply_": lambda f, *a, **k: f(*a, **k),
         "Part": ref["Part"], "CoordFrame": ref["CoordFrame"], "make_part": ref["make_part"],
         "group_parts": ref["group_parts"], "List": typing.List, **facades,

@@ -75,14 +75,15 @@ def handle(req: dict) -> dict:
     except RecursionError:
         return {"ok": False, "kind": "limit", "resource": "call_depth", "message": "recursion too deep"}
     except Exception as exc:  # noqa: BLE001 - user code raised; report it as data
-        from shapedsl.diagnostics import ResourceLimitError, ShapeDSLError, UserCodeError
+        from shapedsl.diagnostics import InvalidOutputError, ResourceLimitError, ShapeDSLError, UserCodeError
         if isinstance(exc, UserCodeError):
             return {"ok": False, "kind": "user", "error_type": exc.error_type, "message": exc.user_message,
                     "line": exc.line}
         if isinstance(exc, ResourceLimitError):
             return {"ok": False, "kind": "limit", "resource": exc.resource, "message": str(exc)}
         if isinstance(exc, ShapeDSLError):
-            return {"ok": False, "kind": "invalid" if "part" in str(exc) else "error", "message": str(exc)[:2000]}
+            return {"ok": False, "kind": "invalid" if isinstance(exc, InvalidOutputError) or "part" in str(exc)
+                    else "error", "message": str(exc)[:2000]}
         return {"ok": False, "kind": "user", "error_type": type(exc).__name__, "message": str(exc)[:2000],
                 "line": _line_of(exc, filename)}
 
