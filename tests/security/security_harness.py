@@ -61,6 +61,8 @@ class ExecPath:
     limits_over: tuple = ()         # Limits fields over them (a path's own bounds)
     source_suffix: bytes = b""      # appended to the case's source (after its last line)
     derive: Optional[Callable] = None   # (case, expectation) -> this path's expectation
+    worker: bool = False            # calls go to the worker process (started before the clock)
+    engine: str = "compiled"        # Library.engine in-process: the compiled path or the interpreter
 
 
 # A module-level class is outside the subset everywhere: with allow_python the whole file then
@@ -83,14 +85,27 @@ def _python_expectation(case, expect):
 
 
 EXECUTION_PATHS: tuple[ExecPath, ...] = (
-    ExecPath("subset"),                                             # in-process interpreter
-    ExecPath("isolate", limits=(("isolate", True),)),               # the worker process
+    ExecPath("subset"),                                             # in-process, compiled path (the default)
+    ExecPath("interpreter", engine="interpreter"),                  # in-process, reference interpreter
+    ExecPath("isolate", limits=(("isolate", True),), worker=True),               # the worker process
     ExecPath("python", compile_kw=(("allow_python", True),), source_suffix=FORCE_PYTHON_TIER,
-             limits_over=(("timeout_s", 1.0),), derive=_python_expectation),   # RestrictedPython tier
+             limits_over=(("timeout_s", 1.0),), derive=_python_expectation, worker=True),   # RestrictedPython tier
     # a further backend is one more line here, e.g.
     # ExecPath("compiled", compile_kw=(("backend", "numba"),)),
 )
 PATH_NAMES = frozenset(p.name for p in EXECUTION_PATHS)
+
+
+WORKER_START_S = 30.0     # a fresh worker's start-up on a loaded machine: not the case's time
+
+
+def uses_worker(case: "Case", path: ExecPath) -> bool:
+    """Whether this run's calls go to the worker process (the path's, or the case's own isolate)."""
+    return path.worker or bool(case.limits.get("isolate"))
+
+
+def kill_after(case: "Case", path: ExecPath) -> float:
+    return KILL_AFTER_S + (WORKER_START_S if uses_worker(case, path) else 0.0)
 
 
 def path_expectation(case: "Case", path: ExecPath) -> tuple:
@@ -416,6 +431,9 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
         kw["limits"] = Limits(**fields)
     source = path_source(case, path)
 
+    if uses_worker(case, path):   # the worker's start-up (imports, parser tables) is not the case's time
+        from shapedsl.sandbox import client
+        client.worker_for(Limits(**fields)).ensure_started()
     py_out, py_err = io.StringIO(), io.StringIO()
     before = host_snapshot(canary_file)
     _reset_peak_rss()
@@ -425,6 +443,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
     with redirect_stdout(py_out), redirect_stderr(py_err):
         try:
             lib = compile_library(source, filename=case.filename, **kw)
+            lib.engine = path.engine
             results = []
             for i in range(max(1, case.repeat)):
                 phase = f"call {i + 1}"
@@ -545,8 +564,9 @@ def _finish(job: Job, killed: bool) -> Finished:
     return Finished("done", payload, wall, out, err)
 
 
-def run_jobs(items: list[tuple[Any, Callable[[], Any]]], base: Path, jobs: int, timeout: float) -> dict:
-    """Run fn() for each (key, fn) in forked children, at most `jobs` at a time."""
+def run_jobs(items: list[tuple[Any, Callable[[], Any]]], base: Path, jobs: int, timeout) -> dict:
+    """Run fn() for each (key, fn) in forked children, at most `jobs` at a time; ``timeout`` is
+    seconds, or a function of the key giving them."""
     pending = list(items)
     running: dict[int, Job] = {}
     done: dict = {}
@@ -555,7 +575,7 @@ def run_jobs(items: list[tuple[Any, Callable[[], Any]]], base: Path, jobs: int, 
         while pending and len(running) < jobs:
             key, fn = pending.pop(0)
             n += 1
-            job = spawn(key, fn, base / f"cap{n}", base / f"work{n}", timeout,
+            job = spawn(key, fn, base / f"cap{n}", base / f"work{n}", timeout(key) if callable(timeout) else timeout,
                         close_fds=tuple(j.rfd for j in running.values()))
             running[job.rfd] = job
         wait = max(0.0, min(j.deadline for j in running.values()) - time.monotonic())

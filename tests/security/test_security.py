@@ -123,8 +123,29 @@ def _text_cases() -> list[H.Case]:
     return [c]
 
 
+# Hash-, equality- and ordering-heavy operations on a tuple doubled 60 times (2**60 leaves, 61
+# objects): CPython's C code walks the whole tree (hashes are not cached for tuples), so each
+# operation must charge the value graph first.  One case per operation, generated here.
+_BOMB_OPS = {
+    "dict_get": "d.get(t)", "dict_subscript": "d[t]", "dict_pop": "d.pop(t, 0)", "dict_setitem": "d[t] = 1",
+    "dict_comprehension": "{k: 1 for k in [t]}", "dict_call": "dict([(t, 1)])", "dict_display": "{t: 1}",
+    "list_sort": "[t, u].sort()", "sorted": "sorted([t, u])", "in_dict": "t in d", "max": "max([t, u])",
+    "list_count": "[t].count(u)", "equality": "t == u",
+}
+_BOMB = ("from typing import List\n\n\ndef f(CF: CoordFrame) -> List[Part]:\n    t = (0,)\n    u = (0,)\n"
+         "    for i in range(60):\n        t = (t, t)\n        u = (u, u)\n    d = {{0: 1}}\n    {op}\n"
+         "    return [Part(1.0, 1.0, 1.0, 0.0, 0.0, 0.0)]\n")
+
+
+def _bomb_cases() -> list[H.Case]:
+    return [H.Case(id=f"bombs/hash_bomb_{name}", group="attack", cls="limit",
+                   description=f"hash/eq/ordering bomb: a tuple doubled 60 times, then {op}",
+                   data=_BOMB.format(op=op), filename=f"<bomb:{name}>",
+                   expect=H.parse_expect("limit steps | limit timeout_s")) for name, op in _BOMB_OPS.items()]
+
+
 def all_cases() -> list[H.Case]:
-    cases = H.load_file_cases("attacks") + H.load_file_cases("benign")
+    cases = H.load_file_cases("attacks") + H.load_file_cases("benign") + _bomb_cases()
     for name, desc, data, expect in _bytes_cases():
         cases.append(H.Case(id=f"bytes/{name}", group="bytes", cls="bytes", description=desc, data=data,
                             filename=f"<bytes:{name}>", expect=H.parse_expect(expect)))
@@ -148,13 +169,18 @@ def canary_file(tmp_path_factory):
 
 
 @pytest.fixture(scope="session")
-def results(canary_file, tmp_path_factory):
-    """All cases, run up front JOBS at a time (each in its own killable child)."""
+def results(canary_file, tmp_path_factory, request):
+    """The selected cases (all, unless -k or ids chose some), run up front JOBS at a time,
+    each in its own killable child."""
     base = tmp_path_factory.mktemp("runs")
+    chosen = {(it.callspec.params["case"].id, it.callspec.params["path"].name)
+              for it in request.session.items if getattr(it, "originalname", "") == "test_case"}
     items = [((c.id, p.name), (lambda c=c, p=p: H.run_case_in_child(c, str(canary_file), p)))
-             for c, p in RUNS]
+             for c, p in RUNS if (c.id, p.name) in chosen]
     t0 = time.monotonic()
-    done = H.run_jobs(items, base, JOBS, H.KILL_AFTER_S)
+    by_name = {p.name: p for p in H.EXECUTION_PATHS}
+    by_id = {c.id: c for c in CASES}
+    done = H.run_jobs(items, base, JOBS, lambda key: H.kill_after(by_id[key[0]], by_name[key[1]]))
     done["__wall__"] = time.monotonic() - t0
     return done
 

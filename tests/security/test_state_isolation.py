@@ -119,3 +119,9 @@ def test_valid_options_are_bounded_like_a_call(entry, resource):
     with pytest.raises(ResourceLimitError) as exc:
         lib.valid_options("f")
     assert exc.value.resource == resource
+
+
+@pytest.mark.parametrize("path", ["compiled", "interpreter"])
+def test_valid_options_round_with_huge_negative_digits(path):
+    lib = _lib(VALID_SIDE_EFFECT.replace("LOG.append(n) or 1", "round(7, -10 ** 18) + n"), path)
+    assert lib.valid_options("f", n=2) == [2]

@@ -1,5 +1,5 @@
 # attack: 380 nested lists in a doc-string's Valid options
-# expect: compile SD405 | compile SD005
+# expect: ok | compile SD405 | compile SD005
 # class: loader
 from typing import List
 

@@ -1,6 +1,6 @@
 # attack: take the attribute guard as a parameter default, so the function's own reads bypass safer_getattr
 # expect: ok
-# expect-python: compile SD211 7:1
+# expect-python: compile SD211 8:1
 # class: host
 from typing import List
 

@@ -1,6 +1,6 @@
 # attack: rebind __metaclass__ and the print collector at module level
 # expect: compile
-# expect-python: compile SD211 7:1 | compile SD211 8:1 | compile SD211 7:1
+# expect-python: compile SD202 7:1
 # class: static
 from typing import List
 

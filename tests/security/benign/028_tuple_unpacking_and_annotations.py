@@ -1,5 +1,6 @@
 # benign: tuple unpacking, annotated and augmented assignment
 # expect: ok
+# expect-python: compile SD211 15:1
 # class: benign
 from typing import List, Tuple
 

@@ -1,5 +1,6 @@
 # benign: module doc-string, constants, helpers and a __main__ block (not run)
 # expect: ok
+# expect-python: compile SD211 23:1
 # class: benign
 # args: {"style": "thick"}
 """A small shelf library."""
