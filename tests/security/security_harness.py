@@ -122,8 +122,13 @@ def path_source(case: "Case", path: ExecPath):
     return case.data + (path.source_suffix.replace(b"\n", b"\r\n") if b"\r\n" in case.data else path.source_suffix)
 
 
+# SHAPEDSL_SECURITY_PATHS=subset,python runs only those paths (all of them by default)
+_ONLY_PATHS = set(filter(None, os.environ.get("SHAPEDSL_SECURITY_PATHS", "").split(",")))
+
+
 def case_paths(case: "Case") -> list[ExecPath]:
-    return [p for p in EXECUTION_PATHS if case.paths is None or p.name in case.paths]
+    return [p for p in EXECUTION_PATHS if (case.paths is None or p.name in case.paths)
+            and (not _ONLY_PATHS or p.name in _ONLY_PATHS)]
 
 
 # ----------------------------------------------------------------------------- canaries
