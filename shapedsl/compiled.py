@@ -31,7 +31,7 @@ from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
-from shapedsl.compiled_calls import _IMMUTABLE, CallEmitter
+from shapedsl.compiled_calls import CallEmitter, _constant
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_cost import static_cost
 from shapedsl.values import FIELDS
@@ -394,7 +394,7 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
             self.emit(f"raise _Raised('NameError', {self.k(f'name {node.id!r} is not defined')}, {self.k(node.span)})")
             return "None"
         value = self.globals[node.id]
-        if isinstance(value, _IMMUTABLE):
+        if _constant(value):
             return self.k(value)
         t = self.tmp()
         self.emit(f"{t} = _G[{self.k(node.id)}]")    # lists and dicts are restored per call
@@ -420,8 +420,8 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
             floats = type(ka) is float or a in self.floats
         numbers = ka is not None or kb is not None or floats
         guard = None                       # None: no native path; "": native always
-        if floats and op in _ARITH:
-            guard = ""
+        if floats and op in _ARITH and (op is not Op.MOD or type(ka) is float or a in self.floats):
+            guard = ""             # (`fmt % 1.5` with a str fmt formats: it must go through apply)
         elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
             guard = ""
         elif op is Op.ADD and numbers and not inplace:
@@ -560,7 +560,8 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
-        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice:")
+        # a dict hashes its key in C: a container key goes through rt.subscript (key_check)
+        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice and (_type({v}) is not _dict or _type({i}) not in _CONT):")
         with self.block():
             self.raising(f"{t} = {v}[{i}]", node.span)
         self.emit(f"else: {t} = rt.subscript({v}, {i}, {self.k(node.span)})")
@@ -592,7 +593,7 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
         for kn, vn in zip(node.keys, node.values):
             key, value = self.ex(kn), self.ex(vn)
             if type(kn) is not ir.Const:
-                self.emit(f"if _type({key}) in _CONT: rt.deep_check({key})")
+                self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
             self.raising(f"{t}[{key}] = {value}", kn.span)
         return t
 

@@ -12,9 +12,16 @@ from shapedsl import builtins as B
 from shapedsl import ir
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
+from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
-_IMMUTABLE = (int, float, str, bool, type(None), tuple, CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+_IMMUTABLE = (int, float, str, bool, type(None), CoordFrame, B.Builtin, B.Facade, UserFunction, range)
+
+
+def _constant(value) -> bool:
+    """A global or default that no call can change (a tuple only if its whole graph is frozen:
+    a list inside it is restored per call, so it must be read afresh)."""
+    return isinstance(value, _IMMUTABLE) or type(value) is tuple and is_frozen(value)
 
 # built-ins whose impl, called with positional arguments only, is this Python function
 # (then check_int on an int result where ``True``): see shapedsl.builtins
@@ -199,7 +206,7 @@ class CallEmitter:
             v = bound[p.name]
             if isinstance(v, _Arg):
                 args.append(vals[v.i])
-            elif isinstance(v, _IMMUTABLE):
+            elif _constant(v):
                 args.append(self.k(v))
             else:                                  # a list or dict default: restored per call
                 args.append(f"{self.k(target)}.defaults[{i - n_required}]")

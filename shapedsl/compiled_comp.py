@@ -66,6 +66,7 @@ class ComprehensionEmitter:
                 elif node.kind is ir.CompKind.DICT:
                     key = self.ex(node.elt)
                     value = self.ex(node.value)
+                    self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
                     self.raising(f"{out}[{key}] = {value}", node.span)
                 elif node.kind is ir.CompKind.LIST:
                     self.emit(f"{out}.append({self.ex(node.elt)})")

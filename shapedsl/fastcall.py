@@ -119,9 +119,7 @@ def make_plan(lib, name: str) -> Optional[CallPlan]:
     params = info.signature.params
     if name in lib.python or info.signature.frame_param is None:
         return None
-    lib._snapshot()
-    mutable_globals, mutable_defaults = lib._mutable
-    if mutable_globals or mutable_defaults:
+    if not lib._snapshot().empty:      # module state that calls restore: the general path
         return None
     if any(p.has_default and type(p.default) not in _PLAIN for p in params):
         return None

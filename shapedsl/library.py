@@ -32,6 +32,7 @@ from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
@@ -48,6 +49,9 @@ class ParamInfo:
     options: tuple[str, ...] = ()                 # enum options (str parameters)
     range: Optional[tuple[float, float]] = None   # documented range
     doc: Optional[str] = None
+    # a default the subset cannot evaluate (the RestrictedPython tier has the real one): the
+    # parameter shows no default, yet a call may leave it out
+    default_outside_subset: bool = False
 
     @property
     def has_default(self) -> bool:
@@ -275,6 +279,8 @@ def apply_python_tier(built: BuildResult) -> BuildResult:
     tier (they run in the worker process), if RestrictedPython accepts the file."""
     if built.module is None or not any(blocks_loading(d) for d in built.diagnostics):
         return built
+    if any(blocks_loading(d) and d.code < "SD200" for d in built.diagnostics):
+        return built           # bytes, loader limits and syntax: refused in every tier
     names = tiers.python_functions([d for d in built.diagnostics if blocks_loading(d)], built.defs, built.module)
     if names is None:      # an error outside every function (a class, say): all of it runs there
         names = set(built.defs)
@@ -318,7 +324,7 @@ class Library:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
-        self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
+        self._loaded: Optional[ModuleSnapshot] = None   # see _snapshot
         self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
         self._trace_names: dict = {}  # function name -> (frame name, parameter names): sampling.py
         self.search_dirs = built.search_dirs
@@ -339,6 +345,7 @@ class Library:
                 extra += found
             self.functions[name] = info
         self.diagnostics += tuple(extra)
+        self._snapshot()          # the state every call (and Valid options entry) starts from
 
     def __repr__(self) -> str:
         return f"<shapedsl.Library {self.filename}: {', '.join(self.functions)}>"
@@ -427,24 +434,18 @@ class Library:
         from shapedsl.sampling import sample
         return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame))
 
-    def _snapshot(self):
-        # which globals and defaults are mutable is fixed at load (only module-level code binds
-        # globals), so the common case, none, costs nothing per call
-        if self._mutable is None:
-            g = self.state.globals
-            self._mutable = ([k for k, v in g.items() if isinstance(v, (list, dict))],
-                             [f for f in g.values() if isinstance(f, UserFunction)
-                              and any(isinstance(d, (list, dict)) for d in f.defaults)])
-        names, fns = self._mutable
-        return ({k: copy_in(self.state.globals[k]) for k in names},
-                [(f, tuple(copy_in(d) for d in f.defaults)) for f in fns])
+    def _snapshot(self) -> ModuleSnapshot:
+        """The module state as loaded (taken before the first call can change it): this
+        module's globals, those of the modules its functions come from (imports, the prelude),
+        and every function's defaults, the whole value graph of each."""
+        if self._loaded is None:
+            fns = [f for f in self.state.globals.values() if isinstance(f, UserFunction)]
+            spaces = {id(g): g for g in [self.state.globals] + [f.module.globals for f in fns]}
+            self._loaded = ModuleSnapshot(list(spaces.values()), fns, self.limits.value_depth)
+        return self._loaded
 
-    def _restore(self, saved) -> None:
-        mutable, defaults = saved
-        for k, v in mutable.items():
-            self.state.globals[k] = copy_in(v)
-        for f, d in defaults:
-            f.defaults = tuple(copy_in(x) for x in d)
+    def _restore(self, saved: ModuleSnapshot) -> None:
+        saved.restore()
 
     def call(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
              **kwargs) -> list[Part]:
@@ -491,8 +492,15 @@ class Library:
             return None
         values = {p.name: p.default for p in info.signature.params if p.has_default}
         values.update(params)
+        # like a call: under the limits, and the module as loaded afterwards (an entry that
+        # appends to a module list must not change later calls)
+        saved = self._snapshot()
         interp = Interpreter(self.limits)
-        return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options") for e in info.valid_options_ir]
+        try:
+            return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options")
+                    for e in info.valid_options_ir]
+        finally:
+            self._restore(saved)
 
 
 def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, diags: list) -> FunctionInfo:
@@ -502,10 +510,13 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     params = []
     for i, p in enumerate(defn.params):
         default = next(defaults) if i >= n_required else NO_DEFAULT
+        outside = default is ir.UNKNOWN_DEFAULT
+        if outside:
+            default = NO_DEFAULT
         pdoc = doc.params.get(p.name) if doc else None
         params.append(ParamInfo(p.name, p.type, p.annotation, default,
                                 pdoc.options if pdoc and p.type is T.STR else (),
-                                pdoc.range if pdoc else None, pdoc.text if pdoc else None))
+                                pdoc.range if pdoc else None, pdoc.text if pdoc else None, outside))
     vo_ir = None
     if doc is not None and doc.valid_options is not None:
         vo_ir = _lower_valid_options(doc, defn, module, diags)

@@ -71,7 +71,8 @@ def handle(req: dict) -> dict:
         if isinstance(exc, ResourceLimitError):
             return {"ok": False, "kind": "limit", "resource": exc.resource, "message": str(exc)}
         if isinstance(exc, ShapeDSLError):
-            return {"ok": False, "kind": "invalid" if "part" in str(exc) else "error", "message": str(exc)[:2000]}
+            return {"ok": False, "kind": "invalid" if isinstance(exc, InvalidOutputError) or "part" in str(exc)
+                    else "error", "message": str(exc)[:2000]}
         return {"ok": False, "kind": "user", "error_type": type(exc).__name__, "message": str(exc)[:2000],
                 "line": _line_of(exc, filename)}
 
@@ -79,6 +80,13 @@ def handle(req: dict) -> dict:
 def main() -> None:
     out = sys.stdout
     sys.stdout = sys.stderr = open("/dev/null", "w")   # user code cannot write to the channel
+    # start-up before "ready" (a call's deadline excludes it): imports, the parser's tables and
+    # the prelude are built once here, not inside the first call
+    import shapedsl
+    import shapedsl.sandbox.restricted  # noqa: F401
+    shapedsl.compile_library("X = 1\n", "<warm-up>")
+    out.write("ready\n")
+    out.flush()
     for line in sys.stdin:
         try:
             answer = handle(json.loads(line))
