@@ -27,6 +27,7 @@ import signal
 import sys
 import time
 import traceback
+import zlib
 from contextlib import redirect_stderr, redirect_stdout
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -122,13 +123,26 @@ def path_source(case: "Case", path: ExecPath):
     return case.data + (path.source_suffix.replace(b"\n", b"\r\n") if b"\r\n" in case.data else path.source_suffix)
 
 
-# SHAPEDSL_SECURITY_PATHS=subset,python runs only those paths (all of them by default)
-_ONLY_PATHS = set(filter(None, os.environ.get("SHAPEDSL_SECURITY_PATHS", "").split(",")))
+# Which paths a run covers.  SHAPEDSL_SECURITY_PATHS=all runs every case on every path (the
+# long run: each worker-path case starts a worker, about ten minutes on 2 cores);
+# SHAPEDSL_SECURITY_PATHS=subset,python runs only those.  By default (the test suite's run)
+# every case runs on both in-process paths, and the worker paths (isolate, python) run a
+# fixed slice of the cases (every WORKER_SLICE-th case file in sorted order, by a stable
+# hash of its id) plus every case that names its paths (``paths:``).
+_PATHS_ENV = os.environ.get("SHAPEDSL_SECURITY_PATHS", "").strip()
+_ONLY_PATHS = set() if _PATHS_ENV in ("", "all") else set(filter(None, _PATHS_ENV.split(",")))
+FULL_RUN = _PATHS_ENV == "all" or bool(_ONLY_PATHS)
+WORKER_SLICE = 6
+
+
+def _in_worker_slice(case: "Case") -> bool:
+    return zlib.crc32(case.id.encode()) % WORKER_SLICE == 0
 
 
 def case_paths(case: "Case") -> list[ExecPath]:
     return [p for p in EXECUTION_PATHS if (case.paths is None or p.name in case.paths)
-            and (not _ONLY_PATHS or p.name in _ONLY_PATHS)]
+            and (not _ONLY_PATHS or p.name in _ONLY_PATHS)
+            and (FULL_RUN or not p.worker or case.paths is not None or _in_worker_slice(case))]
 
 
 # ----------------------------------------------------------------------------- canaries

@@ -153,7 +153,7 @@ def all_cases() -> list[H.Case]:
 
 
 CASES = all_cases()
-RUNS = [(c, p) for c in CASES for p in H.case_paths(c)]     # every case on every execution path
+RUNS = [(c, p) for c in CASES for p in H.case_paths(c)]     # see H.case_paths: which paths a run covers
 
 
 # ============================================================================ running

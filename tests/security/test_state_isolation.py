@@ -47,15 +47,21 @@ WRITER_SUBSET = '''from typing import List
 STASH = ([], {"k": []})
 
 
-def f(CF: CoordFrame, box: tuple = ([],)) -> List[Part]:
+def _mark(box=([],)):
     box[0].append(1)
+    return len(box[0]) - 1
+
+
+def f(CF: CoordFrame) -> List[Part]:
+    _mark()
     STASH[0].append("secret-of-library-a")
     STASH[1]["k"].append(1)
     return [Part(1.0, 1.0, 1.0, 0.0, 0.0, 0.0, name="a")]
 '''
 READER_SUBSET = WRITER_SUBSET.replace('name="a"', 'name="b"').replace(
-    "    box[0].append(1)", "    seen = len(box[0]) + len(STASH[0]) + len(STASH[1][\"k\"])\n    box[0].append(1)").replace(
+    "    _mark()", "    seen = _mark() + len(STASH[0]) + len(STASH[1][\"k\"])").replace(
     "Part(1.0, 1.0", "Part(1.0 + seen, 1.0")
+assert "seen = _mark()" in READER_SUBSET and "1.0 + seen" in READER_SUBSET
 
 PATHS = {
     "compiled": ({}, {}, "compiled"),
