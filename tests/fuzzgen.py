@@ -19,6 +19,13 @@ DOC = ('    """Fuzzed part.\n    Parameters:\n        w (float): a fraction, ran
        '        style (str): the variant, one of "a", "b", "c".\n    """\n')
 
 
+def _nonpositive_literal(expr: str) -> bool:
+    try:
+        return float(expr.replace("(", "").replace(")", "")) <= 0
+    except ValueError:
+        return False
+
+
 class Gen:
     def __init__(self, rng: random.Random):
         self.rng = rng
@@ -95,7 +102,9 @@ class Gen:
         return f"{self.fexpr(d + 1)} {self.rng.choice(['<', '>', '<=', '>=', '==', '!='])} {self.fexpr(d + 1)}"
 
     def part(self, name: str | None = None) -> str:
-        dims = [self.fexpr(1) for _ in range(3)]
+        # a literal size <= 0 is refused at load by the interface contract (SD708): the fuzzer
+        # compares runs, so such a literal becomes a frame size (computed sizes may still be <= 0)
+        dims = [d if not _nonpositive_literal(d) else "CF.width" for d in (self.fexpr(1) for _ in range(3))]
         pos = [self.fexpr(2) for _ in range(3)]
         if name is not None or self.rng.random() < 0.3:
             label = name or self.rng.choice(['"slab"', 'f"leg_{len(parts)}"', 'f"bar_{style}"',

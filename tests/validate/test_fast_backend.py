@@ -3,7 +3,9 @@ implementation and every corpus library function, over a grid of parameter sets 
 must give the same outcome for every execution (which ones fail, and the exact floats of every
 part).  Functions the fast path declines are reported, and must be few."""
 import glob
+import os
 import random
+import zlib
 from pathlib import Path
 
 import numpy as np
@@ -18,13 +20,24 @@ PATHS = sorted(glob.glob(str(ROOT / "examples/*/implementations/*/*.py"))) + \
     sorted(glob.glob(str(ROOT / "examples/*/library.py"))) + sorted(glob.glob(str(ROOT / "tests/corpus/*.py")))
 DECLINED: list = []
 
+# Each function compiles a numba module (seconds, cold).  The test suite runs the chair library
+# and a fixed slice of the rest (1 in SLICE, by a stable hash of the case id, so the same cases
+# run everywhere); SHAPEDSL_FULL_DIFFERENTIAL=1 runs every function (the long run).
+FULL = os.environ.get("SHAPEDSL_FULL_DIFFERENTIAL") == "1"
+SLICE = 5
+
+
+def _selected(case_id: str) -> bool:
+    return FULL or case_id.startswith("examples/chair/library.py") or zlib.crc32(case_id.encode()) % SLICE == 0
+
 
 def _cases():
     for path in PATHS:
         lib = shapedsl.load_library(path)
         for name, info in lib.functions.items():
-            if info.kind == "library":
-                yield pytest.param(path, name, id=f"{Path(path).relative_to(ROOT)}::{name}")
+            case_id = f"{Path(path).relative_to(ROOT)}::{name}"
+            if info.kind == "library" and _selected(case_id):
+                yield pytest.param(path, name, id=case_id)
 
 
 @pytest.mark.parametrize("path,name", list(_cases()))
@@ -45,11 +58,13 @@ def test_fast_equals_reference(path, name):
 
 def test_every_example_implementation_family_is_mostly_fast():
     # at least 85% of example implementations take the fast path
-    examples = [p for p in PATHS if "/implementations/" in p]
-    fast = 0
-    for path in examples:
+    examples, fast = [], 0
+    for path in (p for p in PATHS if "/implementations/" in p):
         lib = shapedsl.load_library(path)
         name = next(n for n, f in lib.functions.items() if f.kind == "library")
+        if not _selected(f"{Path(path).relative_to(ROOT)}::{name}"):
+            continue
+        examples.append(path)
         info = lib.functions[name]
         sets = [{p.name: p.default for p in info.signature.shape_params}]
         fast += run_fast(lib, name, np.array(FRAMES[:1]), sets, min_executions=0).path == "fast"
