@@ -12,6 +12,7 @@ from shapedsl import builtins as B
 from shapedsl import ir
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
+from shapedsl.ops import bounded_round
 from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
@@ -25,7 +26,7 @@ def _constant(value) -> bool:
 
 # built-ins whose impl, called with positional arguments only, is this Python function
 # (then check_int on an int result where ``True``): see shapedsl.builtins
-_DIRECT = {"len": (len, False), "abs": (abs, True), "round": (round, True), "int": (int, True),
+_DIRECT = {"len": (len, False), "abs": (abs, True), "round": (bounded_round, True), "int": (int, True),
            "float": (float, False), "range": (range, False), "zip": (zip, False), "enumerate": (enumerate, False),
            **{f"math.{n}": (getattr(math, n), False) for n in B._MATH_FLOAT_FUNCS}}
 
