@@ -93,6 +93,11 @@ class _Context:
     def __init__(self, module: Optional[ir.Module], mt: Optional[ModuleTypes]):
         self.module, self.mt = module, mt
         self.in_progress: set[str] = set()
+        # a nested function's return type, keyed by its definition and the types of every scope
+        # it can read: a chain of helpers calling helpers is inferred once per state, not once per
+        # visit (which grew as rounds ** depth); past the budget a call's type is unknown
+        self.nested_memo: dict = {}
+        self.nested_budget = _NESTED_BUDGET
         self.imports = {bound: (mod, attr) for bound, mod, attr in module.imports} if module else {}
 
     def function(self, name: str) -> Optional[FunctionTypes]:
@@ -140,6 +145,16 @@ class _Env:
 
 
 _MAX_ROUNDS = 8
+_NESTED_BUDGET = 2_000          # nested-function inferences per module
+
+
+def _scope_key(env: Optional["_Env"]) -> tuple:
+    """The variable types of ``env`` and every scope around it (what a nested function reads)."""
+    out = []
+    while env is not None:
+        out.append(frozenset(env.vars.items()))
+        env = env.parent
+    return tuple(out)
 
 
 class _FunctionInference:
@@ -409,11 +424,20 @@ class _FunctionInference:
             d = env.defs.get(e.func.id) if env is not None else None
             if d is None or d.name in self.ctx.in_progress:
                 return UNKNOWN
+            key = (id(d), _scope_key(env))
+            known = self.ctx.nested_memo.get(key)
+            if known is not None:
+                return known
+            if self.ctx.nested_budget <= 0:
+                return UNKNOWN
+            self.ctx.nested_budget -= 1
             self.ctx.in_progress.add(d.name)
             try:
-                return _FunctionInference(self.ctx, d, _Env(env, {})).run().return_type
+                t = _FunctionInference(self.ctx, d, _Env(env, {})).run().return_type
             finally:
                 self.ctx.in_progress.discard(d.name)
+            self.ctx.nested_memo[key] = t
+            return t
         ft = self.ctx.function(name)
         return ft.return_type if ft is not None else UNKNOWN
 

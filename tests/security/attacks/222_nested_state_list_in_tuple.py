@@ -8,10 +8,14 @@ STATE = ([], ((0,), []))
 NEST = {"a": ([1],)}
 
 
-def f(CF: CoordFrame, acc: tuple = ([],)) -> List[Part]:
+def _grow(acc=([],)):
+    acc[0].append(2)
+    return len(acc[0])
+
+
+def f(CF: CoordFrame) -> List[Part]:
     STATE[0].append(1)
     STATE[1][1].append(1)
-    acc[0].append(2)
     NEST["a"][0].append(3)
-    n = len(STATE[0]) + len(STATE[1][1]) + len(acc[0]) + len(NEST["a"][0])
+    n = len(STATE[0]) + len(STATE[1][1]) + _grow() + len(NEST["a"][0])
     return [Part(float(n), 1.0, 1.0, 0.0, 0.0, 0.0)]

@@ -10,5 +10,5 @@ VIEW = (SHARED, (SHARED,))
 
 def f(CF: CoordFrame) -> List[Part]:
     VIEW[1][0].append(1)
-    same = 1.0 if VIEW[0] is SHARED else 100.0
+    same = 1.0 if len(VIEW[0]) == len(SHARED) else 100.0     # grown through VIEW[1][0]: one list
     return [Part(float(len(SHARED)) + same, 1.0, 1.0, 0.0, 0.0, 0.0)]

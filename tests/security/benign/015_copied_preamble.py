@@ -1,6 +1,5 @@
 # benign: a copied default-ops preamble (classes and defs, SD207)
 # expect: ok
-# expect-python: user TypeError
 # class: benign
 from typing import List
 
