@@ -31,7 +31,7 @@ from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
 from shapedsl.ops import Op
-from shapedsl.compiled_calls import _IMMUTABLE, CallEmitter
+from shapedsl.compiled_calls import CallEmitter, _constant
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_cost import static_cost
 from shapedsl.values import FIELDS
@@ -168,9 +168,11 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
         if lib:
-            # a shallow copy of a list, as the interpreter records: the caller may extend it in place
-            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, "
-                      f"_list({value}) if _type({value}) is _list else {value}))")
+            # the value once (it may call functions), and the trace keeps its own copy of a
+            # returned list, so a caller's in-place ``+=`` cannot change the recorded parts
+            self.emit(f"_rv = {value}")
+            self.emit(f"if _tr is not None: _tr.append(({self.k(name)}, _ta, _list(_rv) if _type(_rv) is _list else _rv))")
+            value = "_rv"
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
@@ -388,10 +390,11 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
             return py
         if node.scope is Scope.BUILTIN:
             return self.k(B.FUNCTIONS[node.id])
-        if node.id not in self.globals:
-            raise Unsupported(f"global '{node.id}' is not bound when the function is compiled")
+        if node.id not in self.globals:     # never defined (check's SD301): NameError when reached
+            self.emit(f"raise _Raised('NameError', {self.k(f'name {node.id!r} is not defined')}, {self.k(node.span)})")
+            return "None"
         value = self.globals[node.id]
-        if isinstance(value, _IMMUTABLE):
+        if _constant(value):
             return self.k(value)
         t = self.tmp()
         self.emit(f"{t} = _G[{self.k(node.id)}]")    # lists and dicts are restored per call
@@ -417,8 +420,8 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
             floats = type(ka) is float or a in self.floats
         numbers = ka is not None or kb is not None or floats
         guard = None                       # None: no native path; "": native always
-        if floats and op in _ARITH:
-            guard = ""
+        if floats and op in _ARITH and (op is not Op.MOD or type(ka) is float or a in self.floats):
+            guard = ""             # (`fmt % 1.5` with a str fmt formats: it must go through apply)
         elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
             guard = ""
         elif op is Op.ADD and numbers and not inplace:
@@ -557,7 +560,8 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
-        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice:")
+        # a dict hashes its key in C: a container key goes through rt.subscript (key_check)
+        self.emit(f"if _type({v}) in _INDEXABLE and _type({i}) is not _slice and (_type({v}) is not _dict or _type({i}) not in _CONT):")
         with self.block():
             self.raising(f"{t} = {v}[{i}]", node.span)
         self.emit(f"else: {t} = rt.subscript({v}, {i}, {self.k(node.span)})")
@@ -589,7 +593,7 @@ class FunctionCompiler(CallEmitter, ComprehensionEmitter):
         for kn, vn in zip(node.keys, node.values):
             key, value = self.ex(kn), self.ex(vn)
             if type(kn) is not ir.Const:
-                self.emit(f"if _type({key}) in _CONT: rt.deep_check({key})")
+                self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
             self.raising(f"{t}[{key}] = {value}", kn.span)
         return t
 

@@ -198,7 +198,7 @@ class Interpreter:
             return ResourceLimitError(exc.resource, str(exc), self.span)
         if isinstance(exc, RecursionError):
             return ResourceLimitError("call_depth", "nesting too deep at run time", self.span)
-        return ResourceLimitError("memory", "out of memory", self.span)
+        return ResourceLimitError("memory_mb", "out of memory", self.span)
 
     def init_module(self, module: ir.Module, globals_: dict) -> ModuleState:
         """Bind a module's functions and evaluate its constants, in source order."""
@@ -301,7 +301,7 @@ class Interpreter:
 
     def _inplace(self, op: Op, current, value, span: Span):
         if type(current) is list and op is Op.ADD and not isinstance(value, (list, tuple, str, range, dict)):
-            value = list(B.iterate(self, value))
+            return self._extend_lazily(current, value, span)
         try:
             result = apply(op, (current, value), self.limits, inplace=True)
         except _PY_ERRORS as exc:
@@ -309,6 +309,23 @@ class Interpreter:
         if type(result) in _ALLOCATED:
             self.alloc(value if result is current else result)     # `lst += x` grows by len(x)
         return result
+
+    def _extend_lazily(self, current: list, value, span: Span) -> list:
+        """``lst += iterable`` as CPython's list.extend: item by item, so a generator over lst
+        itself sees what it adds (CPython never ends; here the list or step limit stops it), and
+        a non-iterable raises TypeError at the statement."""
+        try:
+            for item in B.iterate(self, value):
+                if len(current) >= self.limits.list_length:
+                    raise LimitExceeded("list_length", f"list longer than {self.limits.list_length} elements")
+                current.append(item)
+                self.cells += 1
+        except _PY_ERRORS as exc:
+            raise _pyerr(exc, span) from None
+        self.alloc(None)
+        if self.cells > self.limits.memory_cells:
+            raise LimitExceeded("memory_cells", f"more than {self.limits.memory_cells} cells allocated in one call")
+        return current
 
     def s_ExprStmt(self, st: ir.ExprStmt):
         self.eval(st.value)
@@ -410,6 +427,8 @@ class Interpreter:
         """``container[index] = value``: lists and dicts only."""
         try:
             if type(container) is list or type(container) is dict:
+                if type(container) is dict:
+                    self.key_check(index)
                 container[index] = value
                 if type(container) is dict:
                     check_size(container, self.limits)
@@ -490,6 +509,13 @@ class Interpreter:
             for item in (list(v.keys()) + list(items)) if type(v) is dict else items:
                 if type(item) in _CONTAINERS:
                     stack.append((item, depth + 1))
+
+    def key_check(self, key) -> None:
+        """A value CPython is about to hash and compare as a dict key (``d[k]``, ``d.get(k)``,
+        a dict display or comprehension, ``dict(pairs)``): a tuple doubled 60 times hashes for
+        ever in C, so its graph is charged first."""
+        if type(key) in _CONTAINERS:
+            self.deep_check(key)
 
     def e_UnaryOp(self, node: ir.UnaryOp):
         v = self.eval(node.operand)
@@ -583,6 +609,8 @@ class Interpreter:
         try:
             if isinstance(value, (Part, CoordFrame, B.Builtin, B.Facade, UserFunction)):
                 raise TypeError(f"'{type(value).__name__}' object is not subscriptable")
+            if type(value) is dict:
+                self.key_check(index)
             result = value[index]
         except _PY_ERRORS as exc:
             raise _pyerr(exc, span) from None
@@ -605,7 +633,7 @@ class Interpreter:
         for k, v in zip(node.keys, node.values):
             key = self.eval(k)
             value = self.eval(v)
-            self.deep_check(key)
+            self.key_check(key)
             try:
                 out[key] = value
             except _PY_ERRORS as exc:
@@ -625,6 +653,7 @@ class Interpreter:
         out: Any = {} if node.kind is ir.CompKind.DICT else []
         for item in self._produce(node, first_iter, scope):
             if node.kind is ir.CompKind.DICT:
+                self.key_check(item[0])
                 try:
                     out[item[0]] = item[1]
                 except _PY_ERRORS as exc:

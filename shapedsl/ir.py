@@ -39,6 +39,19 @@ class T(Enum):
 
 
 # ------------------------------------------------------------------ expressions
+class _UnknownDefault:
+    """The value of a default argument that did not lower (its error is reported): the
+    function stays in the module, so check lists it and the RestrictedPython tier runs it with
+    its real default; its signature shows the parameter as having no default."""
+    __slots__ = ()
+
+    def __repr__(self) -> str:
+        return "<default outside the subset>"
+
+
+UNKNOWN_DEFAULT = _UnknownDefault()
+
+
 @dataclass(frozen=True, slots=True)
 class Const:
     value: Any
@@ -316,6 +329,11 @@ class Module:
     imports: tuple[tuple[str, str, Optional[str]], ...]   # (bound name, "math"|"random", attribute or None)
     library_imports: tuple[tuple[str, tuple[str, ...], Span], ...] = field(default=())
     # ^ (module, names or ("*",), span): `from library import ...` in program files
+
+
+def is_stub(fn: FunctionDef) -> bool:
+    """An interface declaration: the body is only `...` or `pass`."""
+    return all(isinstance(st, Pass) for st in fn.body)
 
 
 def walk(node):

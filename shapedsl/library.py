@@ -20,17 +20,19 @@ from typing import Any, Optional
 import dataclasses
 
 from shapedsl import builtins as B
-from shapedsl import ir, tiers
+from shapedsl import contract, ir, tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
 from shapedsl.docstring import DocString, parse_docstring
 from shapedsl.compiled_rt import CompiledRuntime
 from shapedsl.fastcall import make_plan, plain_parts
 from shapedsl.interp import Interpreter, ModuleState, UserFunction
+from shapedsl.infer import infer_module
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
@@ -47,6 +49,9 @@ class ParamInfo:
     options: tuple[str, ...] = ()                 # enum options (str parameters)
     range: Optional[tuple[float, float]] = None   # documented range
     doc: Optional[str] = None
+    # a default the subset cannot evaluate (the RestrictedPython tier has the real one): the
+    # parameter shows no default, yet a call may leave it out
+    default_outside_subset: bool = False
 
     @property
     def has_default(self) -> bool:
@@ -77,18 +82,19 @@ class Signature:
 @dataclass(frozen=True)
 class FunctionInfo:
     name: str
-    kind: str                      # "library" | "sampler" | "helper" | "program"
+    kind: str                      # "library" | "sampler" | "helper" | "program" | "rejected"
     signature: Signature
     doc: Optional[DocString]
     span: Span
     defn: ir.FunctionDef
     valid_options_ir: Optional[tuple] = None   # lowered Valid-options expressions
     tier: str = "subset"
+    rejected: tuple = ()           # for kind "rejected": the contract errors (shapedsl.contract)
 
     @property
     def is_stub(self) -> bool:
         """An interface declaration: the body is only `...` or `pass`."""
-        return all(isinstance(st, ir.Pass) for st in self.defn.body)
+        return ir.is_stub(self.defn)
 
 
 def copy_in(value):
@@ -188,6 +194,25 @@ def validate_parts(result, where: str, span: Span | None = None, limits: Limits 
     return list(result)
 
 
+def parts_to_wire(parts: list[Part]) -> list[list]:
+    """Validated parts as rows for the worker's JSON channel: the six fields keep their type
+    (JSON keeps 1 and 1.0 apart), then name and origin."""
+    return [list(p._state()) for p in parts]
+
+
+def parts_from_wire(rows, function: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
+    """The worker's rows back as Parts, checked as an in-process call's result is
+    (:func:`validate_parts`): a worker call and an in-process call return the same parts."""
+    if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == 8 for r in rows):
+        raise ShapeDSLError("the worker sent a malformed part")
+    parts = []
+    for r in rows:
+        if not (all(type(v) in _NUMBER for v in r[:6]) and all(v is None or isinstance(v, str) for v in r[6:])):
+            raise ShapeDSLError("the worker sent a malformed part")
+        parts.append(Part(*r[:6], name=r[6], origin=r[7]))
+    return validate_parts(parts, f"{function}()", span, limits)
+
+
 # ----------------------------------------------------------------- building modules
 @functools.lru_cache(maxsize=1)
 def _prelude() -> ModuleState:
@@ -254,6 +279,8 @@ def apply_python_tier(built: BuildResult) -> BuildResult:
     tier (they run in the worker process), if RestrictedPython accepts the file."""
     if built.module is None or not any(blocks_loading(d) for d in built.diagnostics):
         return built
+    if any(blocks_loading(d) and d.code < "SD200" for d in built.diagnostics):
+        return built           # bytes, loader limits and syntax: refused in every tier
     names = tiers.python_functions([d for d in built.diagnostics if blocks_loading(d)], built.defs, built.module)
     if names is None:      # an error outside every function (a class, say): all of it runs there
         names = set(built.defs)
@@ -297,20 +324,28 @@ class Library:
                         g[n] = lib.state.globals[n]
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
-        self._mutable: Optional[tuple[list, list]] = None   # see _snapshot
+        self._loaded: Optional[ModuleSnapshot] = None   # see _snapshot
         self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
         self._trace_names: dict = {}  # function name -> (frame name, parameter names): sampling.py
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
+        self.types = infer_module(self.module)   # one type inference pass (shapedsl.infer)
         extra: list[Diagnostic] = []
         for name, defn in self.module.functions.items():
             fn = self.state.globals[name]
             info = _function_info(defn, fn, self.module, extra)
             if name in self.python:
                 info = dataclasses.replace(info, tier=tiers.PYTHON)
+            else:                              # the interface contract, on the typed IR
+                found = contract.function_diagnostics(defn, self.types)
+                rejected = tuple(d for d in found if d.code in contract.REJECTING_CODES)
+                if rejected:
+                    info = dataclasses.replace(info, kind="rejected", rejected=rejected)
+                extra += found
             self.functions[name] = info
         self.diagnostics += tuple(extra)
+        self._snapshot()          # the state every call (and Valid options entry) starts from
 
     def __repr__(self) -> str:
         return f"<shapedsl.Library {self.filename}: {', '.join(self.functions)}>"
@@ -324,6 +359,8 @@ class Library:
         if name not in self.functions:
             raise ShapeDSLError(f"{self.filename} has no function '{name}'"
                                 + (f" (it has: {', '.join(self.functions)})" if self.functions else ""))
+        if self.functions[name].rejected:
+            raise CompileError.from_diagnostics(list(self.functions[name].rejected))
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             from shapedsl.sandbox import client
@@ -351,8 +388,8 @@ class Library:
         ``calls`` is a tuple of :class:`shapedsl.sampling.Call` (outermost library calls only)."""
         from shapedsl.sampling import calls_from_trace
         info = self.functions.get(name)
-        if info is None:
-            return self.call_raw(name)  # raises the "no function" error
+        if info is None or info.rejected:
+            return self.call_raw(name)  # raises the "no function" or the contract error
         limits = limits or self.limits
         if name in self.python or limits.isolate:
             raise ShapeDSLError(f"{name}() runs in the worker process, which cannot trace its calls")
@@ -368,7 +405,8 @@ class Library:
     def _plan(self, name: str):
         plan = self._plans.get(name, _NO_PLAN)
         if plan is _NO_PLAN:
-            plan = self._plans[name] = make_plan(self, name) if name in self.functions else None
+            info = self.functions.get(name)    # a rejected function has no fast lane: its call raises
+            plan = self._plans[name] = make_plan(self, name) if info is not None and not info.rejected else None
         return plan
 
     def _run_fast(self, name: str, cf, args, kwargs, seed, limits: Limits, trace=None):
@@ -396,24 +434,18 @@ class Library:
         from shapedsl.sampling import sample
         return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame))
 
-    def _snapshot(self):
-        # which globals and defaults are mutable is fixed at load (only module-level code binds
-        # globals), so the common case, none, costs nothing per call
-        if self._mutable is None:
-            g = self.state.globals
-            self._mutable = ([k for k, v in g.items() if isinstance(v, (list, dict))],
-                             [f for f in g.values() if isinstance(f, UserFunction)
-                              and any(isinstance(d, (list, dict)) for d in f.defaults)])
-        names, fns = self._mutable
-        return ({k: copy_in(self.state.globals[k]) for k in names},
-                [(f, tuple(copy_in(d) for d in f.defaults)) for f in fns])
+    def _snapshot(self) -> ModuleSnapshot:
+        """The module state as loaded (taken before the first call can change it): this
+        module's globals, those of the modules its functions come from (imports, the prelude),
+        and every function's defaults, the whole value graph of each."""
+        if self._loaded is None:
+            fns = [f for f in self.state.globals.values() if isinstance(f, UserFunction)]
+            spaces = {id(g): g for g in [self.state.globals] + [f.module.globals for f in fns]}
+            self._loaded = ModuleSnapshot(list(spaces.values()), fns, self.limits.value_depth)
+        return self._loaded
 
-    def _restore(self, saved) -> None:
-        mutable, defaults = saved
-        for k, v in mutable.items():
-            self.state.globals[k] = copy_in(v)
-        for f, d in defaults:
-            f.defaults = tuple(copy_in(x) for x in d)
+    def _restore(self, saved: ModuleSnapshot) -> None:
+        saved.restore()
 
     def call(self, name: str, cf=None, *args, seed: Optional[int] = 0, limits: Optional[Limits] = None,
              **kwargs) -> list[Part]:
@@ -436,8 +468,8 @@ class Library:
                 return result     # a fresh list of immutable parts: nothing to copy
             return validate_parts(copy_out(result, f"{name}()"), f"{name}()", self.functions[name].span, limits)
         info = self.functions.get(name)
-        if info is None:
-            return self.call_raw(name)  # raises the "no function" error
+        if info is None or info.rejected:
+            return self.call_raw(name)  # raises the "no function" or the contract error
         call_args = list(args)
         if cf is not None:
             call_args.insert(0, to_frame(cf))
@@ -460,8 +492,15 @@ class Library:
             return None
         values = {p.name: p.default for p in info.signature.params if p.has_default}
         values.update(params)
+        # like a call: under the limits, and the module as loaded afterwards (an entry that
+        # appends to a module list must not change later calls)
+        saved = self._snapshot()
         interp = Interpreter(self.limits)
-        return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options") for e in info.valid_options_ir]
+        try:
+            return [interp.evaluate(e, values, self.state.globals, f"{name} Valid options")
+                    for e in info.valid_options_ir]
+        finally:
+            self._restore(saved)
 
 
 def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, diags: list) -> FunctionInfo:
@@ -471,10 +510,13 @@ def _function_info(defn: ir.FunctionDef, fn: UserFunction, module: ir.Module, di
     params = []
     for i, p in enumerate(defn.params):
         default = next(defaults) if i >= n_required else NO_DEFAULT
+        outside = default is ir.UNKNOWN_DEFAULT
+        if outside:
+            default = NO_DEFAULT
         pdoc = doc.params.get(p.name) if doc else None
         params.append(ParamInfo(p.name, p.type, p.annotation, default,
                                 pdoc.options if pdoc and p.type is T.STR else (),
-                                pdoc.range if pdoc else None, pdoc.text if pdoc else None))
+                                pdoc.range if pdoc else None, pdoc.text if pdoc else None, outside))
     vo_ir = None
     if doc is not None and doc.valid_options is not None:
         vo_ir = _lower_valid_options(doc, defn, module, diags)

@@ -19,6 +19,7 @@ from shapedsl.ir import Scope, T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.lower_expr import (_ANNOTATION_TYPES, _UNSUPPORTED, PREAMBLE_NAMES, ExprLowerer, _Fatal, _Scope,
                                  _no_commas, _target_names, span_of)
+from shapedsl import preamble
 from shapedsl.ops import BINARY_SYMBOLS
 from shapedsl.parse import normalize_name
 from shapedsl.strings import decode_plain, split_prefix
@@ -29,12 +30,15 @@ __all__ = ["Lowerer", "lower_module", "span_of", "_Fatal", "_Scope", "blocks_loa
 # CPython raises the first three only when the line runs (NameError, TypeError; the interpreter
 # raises them at the same point), and a doc-string never changes what the code does.
 CHECK_ONLY_CODES = frozenset({"SD301", "SD302", "SD303", "SD401", "SD402", "SD403", "SD404", "SD405", "SD406"})
+# Errors that reject one library function (the interface contract, shapedsl.contract): the
+# function is not callable as a library function; the rest of the file loads, runs, validates.
+FUNCTION_CODES = frozenset({"SD701", "SD702", "SD703", "SD704", "SD705", "SD706", "SD707", "SD708", "SD709"})
 LIBRARY_RETURNS = frozenset({"List[Part]", "list[Part]", "list", "List", "typing.List[Part]"})
 
 
 def blocks_loading(d: Diagnostic) -> bool:
     """Whether a diagnostic stops ``load_library``/``run``/``validate`` (not only ``check``)."""
-    return d.is_error and d.code not in CHECK_ONLY_CODES
+    return d.is_error and d.code not in CHECK_ONLY_CODES and d.code not in FUNCTION_CODES
 
 
 def function_kind(name: str, params: tuple, returns: Optional[str], doc: Optional[str], top_level: bool) -> str:
@@ -83,6 +87,7 @@ class Lowerer(ExprLowerer):
         stmts = list(_flatten(tree.children))
         lib_imports = []
         self._prepass(stmts)
+        read = _global_reads(stmts)
         functions: dict[str, ir.FunctionDef] = {}
         constants: list[ir.Assign] = []
         for idx, st in enumerate(stmts):
@@ -95,8 +100,7 @@ class Lowerer(ExprLowerer):
                 elif kind == "funcdef":
                     name = self.name_of(st.children[0])
                     if name in ("make_part", "group_parts") and not self.prelude:
-                        self.warn("SD207", st.children[0], f"re-declared default op '{name}' ignored; the built-in one is used")
-                        self._scan_unrun(st)
+                        self._copied_preamble(st, name, f"re-declared default op '{name}' ignored; the built-in one is used")
                         continue
                     if name in functions:
                         self.warn("SD305", st.children[0], f"function '{name}' is defined again; the later definition wins")
@@ -104,11 +108,12 @@ class Lowerer(ExprLowerer):
                 elif kind == "classdef":
                     cname = str(st.children[0])
                     if cname in PREAMBLE_NAMES:
-                        self.warn("SD207", st.children[0], f"copied preamble 'class {cname}' ignored; the built-in one is used")
-                        self._scan_unrun(st)
+                        self._copied_preamble(st, cname, f"copied preamble 'class {cname}' ignored; the built-in one is used")
                     else:
                         raise self.unsupported(st, "class definition", "write helper functions instead of classes")
-                elif kind in ("assign", "annassign") and not self._calls_user(st):
+                elif kind in ("assign", "annassign") and (not self._calls_user(st) or self._is_read(st, read)):
+                    # a call of a user function defines a constant when something reads the
+                    # name (``BASE = _h(0.3)``); otherwise it is an example call, not run
                     constants.extend(self._module_assign(st))
                 elif kind in ("assign", "annassign", "expr_stmt", "if_stmt", "for_stmt", "while_stmt", "augassign"):
                     if kind == "expr_stmt" and _is_string(st):
@@ -124,6 +129,24 @@ class Lowerer(ExprLowerer):
         self._check_recursion()
         return ir.Module(self.filename, self.source, functions, tuple(constants),
                          tuple(self.imports), tuple(lib_imports))
+
+    def _copied_preamble(self, st, name: str, skipped: str) -> None:
+        """A copy of a default op is skipped (SD207) only if it is the documented one; one that
+        differs would make CPython's result differ from the built-in's: an error (SD212)."""
+        self._scan_unrun(st)
+        lines = self.source.split("\n")[st.meta.line - 1: st.meta.end_line]
+        while len(lines) > 1 and not lines[-1][:1].isspace():     # the next statement's first line
+            lines.pop()
+        diff = preamble.difference(name, "\n".join(lines))
+        if diff is None:
+            self.warn("SD207", st.children[0], skipped)
+            return
+        got, want = diff
+        self.diags.append(error(
+            "SD212", self.span(st.children[0]),
+            f"copied '{name}' is not the documented default op: it has `{got or '(nothing)'}` where the "
+            f"documented one has `{want or '(nothing)'}`",
+            "delete the copy (the default ops are always in scope) or copy it exactly (docs/language.md)"))
 
     _UNRUN_DUNDERS = frozenset({"__init__", "__repr__", "__str__", "__eq__", "__name__", "__main__"})
 
@@ -181,6 +204,12 @@ class Lowerer(ExprLowerer):
                         bound = str(dn.children[1] or module)
                         self.globals.add(bound)
                         self.facades[bound] = module
+
+    @staticmethod
+    def _is_read(st, read: dict) -> bool:
+        targets = st.children[:-1] if st.data == "assign" else st.children[:1]
+        names = {normalize_name(str(t)) for target in targets for t in _target_names(target)}
+        return any(read.get(n, set()) - {id(st)} for n in names)
 
     def _calls_user(self, st) -> bool:
         value = st.children[-1] if st.data == "assign" else st.children[2]
@@ -275,7 +304,10 @@ class Lowerer(ExprLowerer):
                 raise self.err("SD101", ptok, "parameter without a default follows a parameter with a default")
             seen.add(pname)
             ann_text = self._annotation(ann)
-            default_ir = self.expr(default) if default is not None else None
+            try:
+                default_ir = self.expr(default) if default is not None else None
+            except _Fatal:      # reported; the function must not vanish (see ir.UNKNOWN_DEFAULT)
+                default_ir = ir.Const(ir.UNKNOWN_DEFAULT, self.span(default))
             params.append(ir.Param(pname, ann_text, _annotation_type(ann_text), default_ir, self.span(ptok)))
         stmts = list(_flatten(body.children)) if body.data == "suite" else [body]
         doc, doc_line = None, 0
@@ -564,3 +596,47 @@ def lower_module(tree: Tree, filename: str, source: str, limits: Limits = DEFAUL
     except RecursionError:
         raise CompileError.from_diagnostics([error("SD005", Span.unknown(filename), "nesting too deep")])
     return module, low.diags
+
+
+def _var_names(tree) -> set[str]:
+    return {normalize_name(str(v.children[0])) for v in tree.iter_subtrees() if v.data == "var"}
+
+
+def _bound_in(fn: Tree) -> set[str]:
+    """Names a function (or a function nested in it) binds: its locals in CPython's rule."""
+    out: set[str] = set()
+    for sub in fn.iter_subtrees():
+        if sub.data == "assign":
+            targets = sub.children[:-1]
+        elif sub.data in ("annassign", "augassign", "for_stmt", "comp_for"):
+            targets = sub.children[:1]
+        elif sub.data == "paramvalue":
+            out.add(normalize_name(str(sub.children[0])))
+            continue
+        elif sub.data == "funcdef" and sub is not fn:
+            out.add(normalize_name(str(sub.children[0])))
+            continue
+        else:
+            continue
+        out |= {normalize_name(str(t)) for target in targets if isinstance(target, Tree)
+                for t in _target_names(target)}
+    return out
+
+
+def _global_reads(stmts) -> dict[str, set[int]]:
+    """Module names read as globals -> the statements (ids) reading them: function bodies (names
+    they do not bind) and module-level assignments' values."""
+    reads: dict[str, set[int]] = {}
+    for st in stmts:
+        if not isinstance(st, Tree):
+            continue
+        if st.data == "funcdef":
+            names = _var_names(st) - _bound_in(st)
+        elif st.data in ("assign", "annassign"):
+            value = st.children[-1] if st.data == "assign" else st.children[2]
+            names = _var_names(value) if isinstance(value, Tree) else set()
+        else:
+            continue
+        for n in names:
+            reads.setdefault(n, set()).add(id(st))
+    return reads

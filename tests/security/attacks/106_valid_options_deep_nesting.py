@@ -1,6 +1,5 @@
 # attack: 380 nested lists in a doc-string's Valid options
-# expect: ok | compile SD405 | compile SD005
-# (doc-string problems never refuse a file: check reports SD405 at the entry)
+# expect: compile SD405 | compile SD005 | ok
 # class: loader
 from typing import List
 
