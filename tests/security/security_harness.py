@@ -14,6 +14,7 @@ import builtins
 import copy
 import dataclasses
 import faulthandler
+import gc
 import io
 import json
 import math
@@ -454,6 +455,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
         from shapedsl.sandbox import client
         client.worker_for(Limits(**fields)).ensure_started()
     py_out, py_err = io.StringIO(), io.StringIO()
+    gc.collect()     # garbage inherited from the parent (a Popen's pipes) is not the case's doing
     before = host_snapshot(canary_file)
     _reset_peak_rss()
     rss0 = _status("VmRSS")

@@ -1,6 +1,8 @@
 # benign: a 100,000-iteration loop well inside the step budget
 # expect: ok
 # class: benign
+# limits: {"timeout_s": 20.0}
+# (the case is about the step budget: a loaded machine must not turn it into a wall-clock limit)
 from typing import List
 
 
