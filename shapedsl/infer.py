@@ -494,6 +494,8 @@ class _FunctionInference:
         return t
 
     def builtin(self, name: str, args: list[Type], kw: dict) -> Type:
+        if name == "CoordFrame" and len(args) + len(kw) == 6 and all(t == FLOAT for t in (*args, *kw.values())):
+            return FLOAT_FRAME                 # CPython keeps the fields as given: all floats
         if name in BUILTIN_RESULTS:
             return BUILTIN_RESULTS[name]
         first = args[0] if args else UNKNOWN

@@ -75,6 +75,8 @@ def join(a: Type, b: Type) -> Type:
         return Type("dict", (join(a.args[0], b.args[0]), join(a.args[1], b.args[1])))
     if a.kind == b.kind == "tuple" and len(a.args) == len(b.args):
         return Type("tuple", tuple(join(x, y) for x, y in zip(a.args, b.args)))
+    if a.kind == b.kind == "CoordFrame":      # a float frame is a frame
+        return FRAME
     members: list[Type] = list(a.members)
     for m in b.members:
         for i, have in enumerate(members):
