@@ -1,6 +1,8 @@
 """Benchmark (not a test): programs/s of each example category's sampler through
 ``Library.sample`` (sampled, executed, every library call recorded with its parameters and
-parts), against plain CPython running the same sampler (``random.seed(s)`` then
+parts) on the reference path (``backend="reference"``: the compiled Python of
+``shapedsl.compiled``) and jitted (``backend="numba"``: ``shapedsl.backends.numba_sampler``,
+CPython's random in numba), against plain CPython running the same sampler (``random.seed(s)`` then
 ``sample_shape(frame)`` on the source exec'd in ``shapedsl.pyref.namespace()``, which records
 nothing), and the reference interpreter (``lib.engine = "interpreter"``), measured in the same
 process.
@@ -9,7 +11,8 @@ process.
 
 The programs are consumed as a stream (each dropped once its calls are counted, as the
 CPython loop drops its result; a caller that keeps them all also pays for their memory).
-Before timing, the programs' parts are checked equal to CPython's for the same seeds.  Times
+Before timing, the programs' parts are checked equal to CPython's for the same seeds, and the
+jitted programs equal to the reference path's.  Times
 are process CPU time, best of ``--repeat`` interleaved runs; the first samples (which compile
 each function) are not timed.
 """
@@ -33,8 +36,8 @@ def main() -> None:
     ap.add_argument("--category", nargs="*")
     args = ap.parse_args()
     paths = sorted((ROOT / "examples").glob("*/library.py"))
-    print(f"{'category':10s} {'sample/s':>9s} {'CPython/s':>10s} {'ratio':>6s} {'interp/s':>9s} {'gain':>6s}"
-          "  calls/program")
+    print(f"{'category':10s} {'sample/s':>9s} {'numba/s':>9s} {'CPython/s':>10s} {'ratio':>6s} {'numba':>6s} "
+          f"{'interp/s':>9s} {'gain':>6s}  calls/program")
     for path in paths:
         if args.category and path.parent.name not in args.category:
             continue
@@ -49,20 +52,28 @@ def main() -> None:
             for s in range(seed0, seed0 + args.n):
                 random.seed(s)
                 ns["sample_shape"](pcf)
-        for prog in lib.sample(50, seed=10 ** 6):         # warm (compiles) and check
+        jitted = lib.sample(50, seed=10 ** 6, backend="numba")     # warm (compiles) and check
+        for prog, jit in zip(lib.sample(50, seed=10 ** 6, backend="reference"), jitted):
             random.seed(prog.seed)
             want = [(p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos) for p in ns["sample_shape"](pcf)]
             assert [p.as_tuple() for p in prog.parts] == want, f"{path.parent.name} seed {prog.seed} differs"
-        best_s = best_c = math.inf
+            assert (jit.seed, [p.as_tuple() for p in jit.parts], [(c.function, c.params) for c in jit.calls]) == \
+                (prog.seed, want, [(c.function, c.params) for c in prog.calls]), f"numba: seed {prog.seed} differs"
+        best_s = best_c = best_j = math.inf
         calls = 0
         for r in range(args.repeat):
             t = time.process_time()
             made = n_calls = 0
-            for prog in lib.sample(args.n, seed=r * args.n):     # a stream, as a trainer reads it
+            for prog in lib.sample(args.n, seed=r * args.n, backend="reference"):   # a stream, as a trainer reads it
                 made += 1
                 n_calls += len(prog.calls)
             best_s = min(best_s, time.process_time() - t)
             calls = n_calls / made
+            t = time.process_time()
+            run = lib.sample(args.n, seed=r * args.n, backend="numba")
+            for prog in run:
+                pass
+            best_j = min(best_j, time.process_time() - t)
             t = time.process_time()
             cpython(r * args.n)
             best_c = min(best_c, time.process_time() - t)
@@ -72,8 +83,10 @@ def main() -> None:
         list(lib.sample(m, seed=0))
         ri = m / (time.process_time() - t)
         lib.engine = "compiled"
-        rs, rc = args.n / best_s, args.n / best_c
-        print(f"{path.parent.name:10s} {rs:9.0f} {rc:10.0f} {rs / rc:5.2f}x {ri:9.0f} {rs / ri:5.1f}x  {calls:.1f}",
+        rs, rc, rj = args.n / best_s, args.n / best_c, args.n / best_j
+        jit = f"{rj:9.0f}" if jitted.backend == "numba" else f"{'-':>9s}"
+        print(f"{path.parent.name:10s} {rs:9.0f} {jit} {rc:10.0f} {rs / rc:5.2f}x {rj / rc:5.2f}x {ri:9.0f} "
+              f"{rs / ri:5.1f}x  {calls:.1f}" + ("" if jitted.backend == "numba" else f"  (numba: {jitted.reason})"),
               flush=True)
 
 

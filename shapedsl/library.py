@@ -419,11 +419,14 @@ class Library:
         from shapedsl.batch import run_batch
         return run_batch(self, name, frames, paramsets, limits, backend)
 
-    def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None):
+    def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None, backend: str = "auto"):
         """Yield ``n`` executed programs of ``sampler`` (:class:`shapedsl.sampling.SampledProgram`):
-        seeds ``seed, seed + 1, ...``; seeds whose run raises are skipped."""
+        seeds ``seed, seed + 1, ...``; seeds whose run raises are skipped.  ``backend``: "auto",
+        "numba" (the sampler jitted, CPython's random bit for bit) or "reference"; every backend
+        yields the same programs (:class:`shapedsl.sampling.Samples`)."""
         from shapedsl.sampling import sample
-        return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame))
+        return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame),
+                      backend=backend)
 
     def _snapshot(self) -> ModuleSnapshot:
         """The module state as loaded (taken before the first call can change it): this

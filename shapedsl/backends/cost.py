@@ -70,3 +70,24 @@ def kernel_worth_compiling(spent: float, next_batch: float) -> bool:
     would have cost as much as compiling, compile (so a run never pays more than twice the
     cheaper choice, whatever its size, without knowing its size in advance)."""
     return spent + next_batch >= MATCH_KERNEL_COMPILE_SECONDS
+
+
+# ------------------------------------------------------------------ samplers (Library.sample)
+#: generating and numba-compiling a sampler module (the sampler and every function it calls),
+#: cold (chair: 31-34 CPU-s); and loading it when its module is in the on-disk cache (0.7-0.8 s)
+SAMPLER_COMPILE_SECONDS = {"cold": 35.0, "cached": 1.0}
+
+#: one chair program sampled, executed and returned as Python values, read as a stream
+#: (benchmarks/sample.py; the jitted kernel itself takes ~15 us, the rest is making the
+#: program's Part, Call and CoordFrame objects)
+SAMPLE_SECONDS: dict[str, float] = {"reference": 90e-6, "numba": 76e-6}
+
+
+def sampler_break_even(cached: bool) -> int:
+    """The fewest programs for which jitting the sampler beats the reference path."""
+    saved = SAMPLE_SECONDS["reference"] - SAMPLE_SECONDS["numba"]
+    return math.ceil(SAMPLER_COMPILE_SECONDS["cached" if cached else "cold"] / saved)
+
+
+def sampler_worth_compiling(programs: int, cached: bool) -> bool:
+    return programs >= sampler_break_even(cached)

@@ -7,6 +7,8 @@ import sys
 from shapedsl import ir
 from shapedsl.ir import Scope
 from shapedsl.lattice import FLOAT
+from shapedsl.backends.numba_random import random_call
+from shapedsl.backends.numba_trace import in_order, sampler_call, sampler_part
 from shapedsl.backends.numba_types import (EMPTY, NUM, Unsupported, _lit, _num_type, conv, elem_of,
                                           store_convert)
 
@@ -34,6 +36,8 @@ class CallGen:
             value = self.mod.lib.state.globals.get(f.id)
             if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
                 args = self._bind(node, ("part_name", "width", "height", "depth", "x_pos", "y_pos", "z_pos"))
+                if self.mod.sampler:
+                    return f"chg({sampler_part(self, args[1:], args[0], node, label_first=True)}, st, 2)", "P"
                 label = self._name_arg(args[0], node)
                 nums = [self.number(a) for a in args[1:]]
                 # make_part costs what the interpreter charges: one call + its return statement
@@ -81,9 +85,11 @@ class CallGen:
             names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
             kws = [k for k in node.keywords if k.name == "name"]
             stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
-            label = self._name_arg(kws[0].value, node) if kws else None
-            if label is not None and node.keywords[-1] is not kws[0]:
+            if kws and node.keywords[-1] is not kws[0]:
                 raise Unsupported("Part(name=...) before other keyword arguments", node.span)
+            if self.mod.sampler:
+                return sampler_part(self, self._bind(stripped, names), kws[0].value if kws else None, node), "P"
+            label = self._name_arg(kws[0].value, node) if kws else None
             nums = [self.number(a) for a in self._bind(stripped, names)]
             part = f"mkpart({', '.join(nums)}, st)"
             return (f"first({part}, {label})" if label is not None else part), "P"
@@ -149,6 +155,9 @@ class CallGen:
 
     def _method(self, node, f: ir.Attribute) -> tuple[str, str]:
         recv = f.value
+        if isinstance(recv, ir.Name) and recv.scope is Scope.GLOBAL and \
+                getattr(self.mod.lib.state.globals.get(recv.id), "name", None) == "random":
+            return random_call(self, node, f.attr)
         if isinstance(recv, ir.Name) and recv.scope is Scope.GLOBAL and \
                 getattr(self.mod.lib.state.globals.get(recv.id), "name", None) == "math":
             if node.keywords:
@@ -226,37 +235,48 @@ class CallGen:
                 fscope.names[name] = f"{fscope.prefix}_{len(fscope.names)}"
             freecodes.append(fscope.names[name])
             freetypes.append(ftype)
-        codes, types = self._bind_user(node, defn)
+        codes, types, order = self._bind_user(node, defn)
+        if self.mod.sampler and not in_order(order):
+            raise Unsupported("a nested helper called with keywords out of order in a sampler", node.span)
         ident, ret = self.mod.nested(defn, tuple(types), free, tuple(freetypes), node.span)
         args = codes + freecodes
-        return f"{ident}({', '.join(args)}{', ' if args else ''}st)", ret
+        return f"{ident}({', '.join(args)}{', ' if args else ''}st{self.mod.tail})", ret
 
     def _fn_index(self) -> int:
         """Index of this function's own scope in the scope stack (after a closure proxy)."""
         return 1 if self.free else 0
 
     def _bind_user(self, node, defn: ir.FunctionDef):
+        """The arguments in parameter order (defaults filled in), their types, and for each the
+        index of its argument in source order (None: a default).  Arguments are generated in
+        source order, the order CPython evaluates them in."""
         params = defn.params
         if len(node.args) > len(params):
             raise Unsupported("too many arguments", node.span)
-        bound = {p.name: a for p, a in zip(params, node.args)}
-        for k in node.keywords:
-            if k.name in bound or not any(p.name == k.name for p in params):
+        where = {p.name: i for i, p in enumerate(params[:len(node.args)])}
+        for j, k in enumerate(node.keywords):
+            if k.name in where or not any(p.name == k.name for p in params):
                 raise Unsupported("bad keyword argument", node.span)
-            bound[k.name] = k.value
-        codes, types = [], []
+            where[k.name] = len(node.args) + j
+        given = [self.expr(a) for a in list(node.args) + [k.value for k in node.keywords]]
+        codes, types, order = [], [], []
         for p in params:
-            if p.name in bound:
-                c, t = self.expr(bound[p.name])
-            elif p.default is not None and isinstance(p.default, ir.Const) and type(p.default.value) in (int, float, bool):
+            if p.name in where:
+                c, t = given[where[p.name]]
+            elif isinstance(p.default, ir.Const) and type(p.default.value) in (int, float, bool):
                 c, t = _lit(p.default.value), _num_type(p.default.value)
+            elif isinstance(p.default, ir.Const) and type(p.default.value) is str:
+                c, t = str(self.mod.enum_index(p.default.value)), "S"
             else:
                 raise Unsupported(f"argument {p.name} of {defn.name}", node.span)
             codes.append(c)
             types.append("E" if t == "S" else t)
-        return codes, types
+            order.append(where.get(p.name))
+        return codes, types, order
 
     def _user_call(self, node, defn: ir.FunctionDef) -> tuple[str, str]:
-        codes, types = self._bind_user(node, defn)
+        codes, types, order = self._bind_user(node, defn)
         ident, ret = self.mod.function(defn.name, tuple(types), node.span)
+        if self.mod.sampler:
+            return sampler_call(self, node, defn, ident, ret, codes, types, order)
         return f"{ident}({', '.join(codes)}{', ' if codes else ''}st)", ret

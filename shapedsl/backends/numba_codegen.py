@@ -32,9 +32,17 @@ __all__ = ["Module", "FunctionGen", "Unsupported"]
 class Module:
     """The generated module: helpers and functions, emitted once each."""
 
-    def __init__(self, lib, limits):
+    def __init__(self, lib, limits, sampler: Optional[str] = None):
         self.lib = lib
         self.limits = limits
+        # a sampler module (numba_sampler): every function takes the generator state ``rs``
+        # and the run's record ``tr`` after ``st``
+        self.sampler = sampler
+        self.tail = ", rs, tr" if sampler else ""
+        self.sites: list[tuple] = []                      # traced call sites (numba_trace)
+        self.origins: dict[str, int] = {}                # library function -> origin index
+        self.templates: list[tuple] = []                 # f-string part names (numba_trace)
+        self.drawn_only: dict[str, bool] = {}            # globals only ever drawn from (numba_random)
         self.chunks: list[str] = []
         self.done: dict[tuple, tuple[str, str]] = {}      # (fn, argtypes) -> (identifier, return type)
         self.enum: dict[str, int] = {}                   # string -> index (one table per module)
@@ -138,6 +146,7 @@ class FunctionGen(ExprGen):
                  sink: Optional[str] = None):
         self.mod, self.defn, self.argtypes = mod, defn, argtypes
         self.sink = sink              # the accumulator whose parts go to buf[base:] (numba_sink)
+        self.traced = mod.sampler == defn.name and not free   # the sampler: records its library calls
         self.ft = ft                  # shapedsl.infer's FunctionTypes for these argument kinds
         self.opaque_keys = opaque_keys  # variables an f-string reaches: their strings are opaque
         self.free, self.freetypes = free, freetypes
@@ -209,7 +218,7 @@ class FunctionGen(ExprGen):
         args = ", ".join([self.scopes[-1].names[p.name] for p in self.defn.params] +
                          [self.scopes[0].names[n] for n in self.free])
         extra = ", buf_, base_" if self.sink else ""
-        head = f"@njit(cache=True)\ndef {ident}({args}{', ' if args else ''}st{extra}):\n"
+        head = f"@njit(cache=True)\ndef {ident}({args}{', ' if args else ''}st{self.mod.tail}{extra}):\n"
         self.mod.chunks.append(head + "\n".join(self.lines) + "\n")
         return ident, self.ret
 
@@ -244,7 +253,7 @@ class FunctionGen(ExprGen):
         if t == "b":
             return "False"
         if t in ("P", "F", "Fn"):
-            return "(0.0, 0.0, 0.0, 0.0, 0.0, 0.0)"
+            return "(" + "0.0, " * (10 if t == "P" and self.mod.sampler else 6) + ")"
         if t in ("L", EMPTY):
             return "List.empty_list(PART_T)"
         if isinstance(t, tuple) and t[0] == "A":

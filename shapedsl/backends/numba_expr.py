@@ -9,6 +9,7 @@ from shapedsl import ir
 from shapedsl.ir import Scope
 from shapedsl.ops import Op
 from shapedsl.backends.numba_calls import CallGen
+from shapedsl.backends.numba_trace import fstring_name
 from shapedsl.backends.numba_ops import INT_RESULT, NB_OPS
 from shapedsl.backends.numba_types import (EMPTY, NUM, Opaque, Unsupported, _lit, _num_type, _Scope, conv,
                                           elem_of, opaque, store_convert)
@@ -307,7 +308,10 @@ class ExprGen(CallGen):
                  (t in ("E", "S") and _STR_SPEC.match(spec)) or (part.conversion and not spec)
             if not ok:
                 raise Unsupported("f-string field whose format may raise", part.span)
-            fields.append(code)
+            fields.append((code, t))
+        if self.mod.sampler:      # its text is decoded from the run's name record (numba_trace)
+            return fstring_name(self, node, fields), "FS"
+        fields = [c for c, _ in fields]
         # its text is not computed (usable only as a part name); its fields run, for their
         # errors and steps, and a spec that fits the field's type cannot raise
         return (f"drop(({''.join(c + ', ' for c in fields)}))" if fields else "np.int64(0)"), "FS"
