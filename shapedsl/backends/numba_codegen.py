@@ -29,6 +29,51 @@ from shapedsl.backends.numba_types import (EMPTY, Opaque, Unsupported, _dict_typ
 __all__ = ["Module", "FunctionGen", "Unsupported"]
 
 
+_NOT_CONST = object()
+
+
+def const_value(node):
+    """The value of a constant IR expression (a constant, or a tuple of them), else _NOT_CONST."""
+    if isinstance(node, ir.Const) and type(node.value) in (int, float, str, bool):
+        return node.value
+    if isinstance(node, ir.TupleExpr):
+        items = tuple(const_value(e) for e in node.elts)
+        return _NOT_CONST if any(i is _NOT_CONST for i in items) else items
+    return _NOT_CONST
+
+
+def constant_tables(defn: ir.FunctionDef, unsafe) -> dict:
+    """Locals bound once, to a dict display of constants (tuples of constants as keys), and
+    otherwise only iterated (``for k, v in T.items()``, ``.keys()``, ``.values()``, ``T``):
+    {name: the display}.  Nothing can change or observe such a dict but those loops, so each
+    reads the display's entries (names read anywhere else keep their dict and decline)."""
+    found: dict = {}
+    for st in ir.walk(defn.body):
+        if isinstance(st, ir.Assign) and len(st.targets) == 1 and isinstance(st.targets[0], ir.Name) \
+                and isinstance(st.value, ir.DictExpr) and st.value.keys \
+                and all(const_value(n) is not _NOT_CONST for n in (*st.value.keys, *st.value.values)):
+            name = st.targets[0].id
+            found[name] = None if name in found else st.value
+    tables = {}
+    for name, d in found.items():
+        if d is None or name in unsafe:
+            continue
+        names = sum(isinstance(n, ir.Name) and n.id == name for n in ir.walk(defn.body))
+        iterated = sum(_iterates(n, name) for n in ir.walk(defn.body))
+        if names == 1 + iterated:                # the binding, and the loops
+            tables[name] = d
+    return tables
+
+
+def _iterates(node, name: str) -> bool:
+    """Whether ``node`` is a for loop or comprehension clause iterating over a view of ``name``."""
+    it = node.iter if isinstance(node, (ir.For, ir.CompFor)) else None
+    if isinstance(it, ir.Call) and isinstance(it.func, ir.Attribute) and it.func.attr in ("items", "keys", "values") \
+            and not it.args and not it.keywords:
+        it = it.func.value
+    return isinstance(it, ir.Name) and it.id == name and it.depth == 0
+
+
 class Module:
     """The generated module: helpers and functions, emitted once each."""
 
@@ -188,7 +233,11 @@ class FunctionGen(ExprGen):
         """Every local's type, as shapedsl.infer gives it for this specialisation."""
         for name, t in zip(self.free, self.freetypes):
             self.types[f"f:{name}"] = t
+        self.tables = constant_tables(self.defn, self.unsafe)
         for name in sorted(self.defn.locals):
+            if name in self.tables:             # only iterated: each use reads the display
+                self.types[f"v:{name}"] = ("CD", name)
+                continue
             t = from_infer(self.ft.variables.get(name, NEVER), f"'{name}'")
             if t is not None:
                 self.types[f"v:{name}"] = self.represent(f"v:{name}", t)
@@ -387,6 +436,12 @@ class FunctionGen(ExprGen):
             for sub, (tmp, t) in zip(tgt.elts, tmps):
                 self.store(sub, tmp, t)
             return
+        if len(st.targets) == 1 and isinstance(st.targets[0], ir.Name) and st.targets[0].id in self.tables \
+                and st.value is self.tables[st.targets[0].id]:
+            return                              # a constant table: nothing runs (see constant_tables)
+        if isinstance(value, ir.IfExp) and any(isinstance(n, ir.Comprehension) for n in ir.walk((value.body, value.orelse))):
+            self.branch_assign(st)
+            return
         code, t = self.expr(value, statement=True)
         if len(st.targets) == 1:
             self.store(st.targets[0], code, t)
@@ -395,6 +450,27 @@ class FunctionGen(ExprGen):
         self.emit(f"{tmp} = {code}")
         for target in st.targets:
             self.store(target, tmp, t)
+
+    def branch_assign(self, st) -> None:
+        """``x = A if c else B`` where a branch holds a comprehension (emitted as a loop before
+        the expression that uses it): the if statement it means, each loop inside its branch."""
+        value = st.value
+        want = self.infer_of(value, "a conditional expression")
+        tmp = self.fresh("t")
+        self.emit(f"if {self.test(value.test)}:")
+        types = []
+        for branch, head in ((value.body, "else:"), (value.orelse, None)):
+            self.indent += 1
+            t, (code,) = self.unify(want, (self.expr(branch),))
+            self.emit(f"{tmp} = {code}")
+            types.append(t)
+            self.indent -= 1
+            if head:
+                self.emit(head)
+        if types[0] != types[1]:
+            raise Unsupported("a conditional expression whose branches differ in representation", st.span)
+        for target in st.targets:
+            self.store(target, tmp, types[0])
 
     def store(self, target, code: str, t) -> None:
         if isinstance(target, ir.TupleTarget) and isinstance(t, tuple) and t[0] == "A" and t[1] is not None:
@@ -511,6 +587,25 @@ class FunctionGen(ExprGen):
         self.block(st.body)
         self.indent -= 1
 
+    def _table_view(self, it):
+        """The entries ``for ... in T.items()`` (``.keys()``, ``.values()``, ``T``) iterates over,
+        as constant IR nodes, for a constant table ``T`` (``constant_tables``); else None.
+        A repeated key keeps its first place and its last value, as a dict does."""
+        view = "keys"
+        if isinstance(it, ir.Call) and isinstance(it.func, ir.Attribute) and not it.args and not it.keywords:
+            view, it = it.func.attr, it.func.value
+        if not (isinstance(it, ir.Name) and it.scope is Scope.LOCAL and it.depth == 0 and it.id in self.tables
+                and view in ("items", "keys", "values")):
+            return None
+        d = self.tables[it.id]
+        entries: dict = {}
+        for k, v in zip(d.keys, d.values):
+            kv = const_value(k)
+            entries[kv] = (entries[kv][0] if kv in entries else k, v)
+        if view == "items":
+            return [ir.TupleExpr((k, v), k.span) for k, v in entries.values()]
+        return [kv[0] if view == "keys" else kv[1] for kv in entries.values()]
+
     def iteration(self, it, span):
         """(code, item type) for what a for loop or comprehension iterates over."""
         if isinstance(it, ir.Call) and isinstance(it.func, ir.Name) and it.func.scope is Scope.BUILTIN \
@@ -531,6 +626,12 @@ class FunctionGen(ExprGen):
                 if elem_of(t) is None:
                     raise Unsupported(f"reversed() of {t}", span)
                 return f"seq_reversed({code})", elem_of(t)
+        table = self._table_view(it)
+        if table is not None:
+            codes = [self.expr(e) for e in table]
+            if len({t for _, t in codes}) != 1:
+                raise Unsupported("iteration over a table whose entries differ in type", span)
+            return "(" + "".join(c + ", " for c, _ in codes) + ")", codes[0][1]
         if isinstance(it, (ir.ListExpr, ir.TupleExpr)) and it.elts:
             # a literal iterated at once cannot be aliased: a tuple, not a typed list (faster)
             codes = [self.expr(e) for e in it.elts]

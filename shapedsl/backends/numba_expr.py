@@ -232,6 +232,8 @@ class ExprGen(CallGen):
         raise Unsupported(f"attribute .{node.attr} of {t}", node.span)
 
     def e_Subscript(self, node):
+        if isinstance(node.value, ir.DictExpr) and not isinstance(node.index, ir.Slice) and node.value.keys:
+            return self._display_lookup(node)
         code, t = self.expr(node.value)
         if isinstance(node.index, ir.Slice):
             return self._slice(node, code, t)
@@ -255,6 +257,31 @@ class ExprGen(CallGen):
         if isinstance(t, str) and t.startswith("D:") and kt in ("E", "S", "i"):
             return f"{code}({key})", t[2:]
         raise Unsupported(f"subscript of {t} by {kt}", node.span)
+
+    def _display_lookup(self, node) -> tuple[str, str]:
+        """``{k0: v0, k1: v1, ...}[key]`` with constant keys of one kind (str or int): every
+        value is evaluated, in order, then the key, as CPython builds the dict and looks it up
+        (a repeated key keeps its last value; a missing key raises KeyError)."""
+        d = node.value
+        keys = [k.value if isinstance(k, ir.Const) else None for k in d.keys]
+        kinds = {type(k) for k in keys}
+        if not (kinds == {str} or kinds == {int}):
+            raise Unsupported("a dict display whose keys are not constants of one type", node.span)
+        want = self.infer_of(node, "a dict lookup")
+        t, values = self.unify(want, [self.expr(v) for v in d.values])
+        kc, kt = self.expr(node.index)
+        if (kt not in ("E", "S")) if str in kinds else (kt not in ("i", "b")):
+            raise Unsupported(f"a dict display looked up by a {kt}", node.span)
+        last = {k: i for i, k in enumerate(keys)}
+        name = self.mod.fresh("dsel")
+        lines = [f"@njit(cache=True)\ndef {name}({''.join(f'v{i}, ' for i in range(len(values)))}k):"]
+        for k, i in last.items():
+            kcode = str(self.mod.enum_index(k)) if isinstance(k, str) else repr(k)
+            lines.append(f"    if k == {kcode}:\n        return v{i}")
+        lines.append("    raise KeyError()")
+        self.mod.chunks.append("\n".join(lines) + "\n")
+        key = conv(kc, kt, "i") if kt == "b" else kc
+        return f"{name}({''.join(v + ', ' for v in values)}{key})", t
 
     def _slice(self, node, code, t) -> tuple[str, str]:
         """lst[lo:hi] of a list (CPython's clamping; a step per item, as the interpreter)."""

@@ -174,3 +174,30 @@ for y in ys[1:-1]:
 return out"""
     _case(body, "w: float = 0.5, a: int = 1, b: int = 2",
           [{"w": 0.5, "a": a, "b": b} for a in (-5, -1, 0, 1, 3, 9) for b in (-9, -2, 0, 2, 4, 7)])
+
+
+# ---------------------------------------------------------------- issue 11: every example proposal
+def test_dict_display_looked_up_at_once():
+    # storage plinth/1: {"front": [a], "back": [b], ...}[panels]; a repeated key keeps its last
+    # value, a missing key raises KeyError, every value is built first
+    _case(f"a = CF.width * 0.5\nws = {{'x': [a], 'y': [a, 2.0], 'x': [3.0]}}[s]\n"
+          f"return [{PART.format('w')} for w in ws]", "s: str = 'x'", [{"s": "x"}, {"s": "y"}, {"s": "z"}])
+    _case(f"h = {{1: 0.5, 2: CF.height, 0: 1.5}}[n]\nreturn [{PART.format('h')}]", "n: int = 1",
+          [{"n": 0}, {"n": 1}, {"n": 2}, {"n": 3}])
+
+
+def test_comprehension_in_a_conditional_expression_runs_only_its_branch():
+    # table trestle_base/1: xs = [... for x in ...] if flag else []
+    _case(f"ps = [{PART.format('1.0 + i')} for i in range(n)] if flag else []\n"
+          f"qs = [] if flag else [{PART.format('2.0 / i')} for i in range(n)]\nreturn ps + qs",
+          "n: int = 2, flag: bool = True", [{"n": 2, "flag": True}, {"n": 0, "flag": False}, {"n": 3, "flag": False}])
+
+
+def test_constant_table_only_iterated():
+    # table four_leg_base_with_aprons/3: names = {(-1, -1): "a", ...}; ... for (sx, sz), name in names.items()
+    table = "t = {(-1, 1): 'a', (1, 1): 'b', (-1, 1): 'c', (0, 2): 'd'}\n"
+    _case(table + f"ps = [Part(1.0 + sx * CF.width, 1.0 + sz, 1.0, 0.0, 0.0, 0.0, name=n) for (sx, sz), n in t.items()]\n"
+          f"for k in t:\n    ps.append({PART.format('2.0 + k[0]')})\nfor v in t.values():\n    ps.append({PART.format('3.0')})\n"
+          f"return ps if n > 0 else []", "n: int = 1", [{"n": 1}, {"n": 0}])
+    # read any other way, it is a dict the generator declines
+    _case(table + f"t[(5, 5)] = 'e'\nreturn [{PART.format('1.0 + len(t)')}]", "n: int = 1", [{"n": 1}], fast=False)
