@@ -85,7 +85,7 @@ class CallGen:
             names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
             kws = [k for k in node.keywords if k.name == "name"]
             stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
-            if kws and node.keywords[-1] is not kws[0]:
+            if kws and not isinstance(kws[0].value, ir.Const) and node.keywords[-1] is not kws[0]:
                 raise Unsupported("Part(name=...) before other keyword arguments", node.span)
             if self.mod.sampler:
                 return sampler_part(self, self._bind(stripped, names), kws[0].value if kws else None, node), "P"
