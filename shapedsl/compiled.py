@@ -57,6 +57,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.consts: dict = {}
         self.names: dict[str, str] = {}
         self.bound: set[str] = set()
+        self.outer: list = []                # per enclosing scope: its names bound when this one was made
         self.loops: list = []            # per enclosing loop: the flag a `break` sets, or None
         self.assigned: set[str] = set()      # names the function being generated assigns
         self.rets: list = []                 # (name, is_library) of the functions being generated
@@ -66,6 +67,9 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.ints: set[str] = set()          # ... an int (never a bool)
         self.ranges: set[str] = set()        # ... a range (its items are ints)
         self.seqs: dict[str, tuple] = {}     # fresh list or tuple displays: the kind of each item
+        self.displays: set[str] = set()      # ... those that are lists
+        self.lists: dict[str, object] = {}   # lists whose items have one kind (compiled_spec.ListOf)
+        self.comp_items: list = []           # the item kinds a list comprehension appends
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
         self.precharged = False              # emitting a segment whose steps are charged (stmts)
         # the specialised entry (see compile): per parameter of the top-level function, the
@@ -139,6 +143,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         for i, py in enumerate(params):
             t = self.spec[i] if top and self.spec is not None else None
             self.site(py, {float: "f", int: "i", str: "s"}.get(t))
+        if not top:        # a name bound where the def runs stays bound (no del): no check
+            self.outer.append(frozenset(self.bound))
         self.bound, self.loops, self.assigned = {p.name for p in d.params}, [], set()
         self.emit(f"def {pyname}(rt{''.join(', ' + p for p in params)}):")
         self.ind += 1
@@ -172,6 +178,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         if top and self.frame_py is not None:      # a CoordFrame of floats (the dispatch checked)
             self.lines[mark:mark] = [f"{indent}_hf_{f} = {self.frame_py}.{f}" for f in FIELDS if f in self.hoisted]
         self.ind -= 1
+        if not top:
+            self.outer.pop()
         self.bound, self.loops, self.assigned = saved
 
     def ret(self, value: str) -> None:
@@ -355,7 +363,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
                 raise Unsupported("assignment to a global")
             py = self.local(t.id)
             self.emit(f"{py} = {v}")
-            self.site(py, self.kind(v))
+            self.site(py, self.list_kind(v) or self.kind(v))
             self.bound.add(t.id)
             self.assigned.add(t.id)
         elif kind is ir.TupleTarget:
@@ -401,7 +409,11 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
             py = self.local(node.id)
             if node.depth == 0:
                 self.assigned.add(node.id)     # a local of this scope, even if never assigned
-            if node.depth > 0 or node.id not in self.bound:
+            if node.depth > 0:
+                bound = len(self.outer) >= node.depth and node.id in self.outer[-node.depth]
+            else:
+                bound = node.id in self.bound
+            if not bound:
                 self.emit(f"if {py} is _U: raise _unbound({self.k(node.id)}, {node.depth}, {self.k(node.span)})")
             return py
         if node.scope is Scope.BUILTIN:
@@ -465,6 +477,11 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
+        listof = self.lists.get(v)
+        if listof is not None and listof.item is not None and self.kind(i) == "i":
+            self.raising(f"{t} = {v}[{i}]", node.span)     # a list, indexed by an int: an item
+            self.mark(t, listof.item)
+            return t
         # a dict hashes its key in C: a container key goes through rt.subscript (key_check);
         # an index known to be a number or a str is neither a slice nor a container
         if self.kind(i) in ("i", "f", "s"):
@@ -488,6 +505,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit(f"{t} = [{', '.join(elts)}]")
         self.cells(len(elts) + 1)
         self.seqs[t] = tuple(self.kind(e) for e in elts)
+        self.displays.add(t)
         return t
 
     def e_TupleExpr(self, node):

@@ -11,6 +11,7 @@ from shapedsl import builtins as B
 from shapedsl import ir
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
+from shapedsl.compiled_spec import ListOf
 from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
@@ -100,6 +101,8 @@ class CallEmitter:
         sp = self.k(node.span)
         if is_append:
             a = self.ex(node.args[0])
+            if recv in self.lists and type(f.value) is ir.Name:    # a sealed local list: a binding
+                self.site(recv, ListOf(self.kind(a)) if self.kind(a) in ("f", "i", "s") else None)
             self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
             self.emit(f"    {recv}.append({a})")
             self.emit("    rt.cells += 1")
@@ -135,9 +138,16 @@ class CallEmitter:
         if fn.name in ("min", "max") and len(node.args) == 1 and not node.keywords \
                 and type(node.args[0]) is ir.Comprehension and node.args[0].kind is ir.CompKind.GEN:
             items = self.e_Comprehension(node.args[0], collect=True)    # what _minmax's list() makes
-            self.emit(f"for _v in {items}:")
-            self.emit("    if _type(_v) in _CONT: rt.deep_check(_v)")
-            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({items})", node.span)
+            return self.minmax_list(fn, items, node, t)
+        if fn.name in ("min", "max") and len(node.args) == 1 and not node.keywords:
+            items = self.ex(node.args[0])
+            listof = self.kind(items)
+            if type(listof) is ListOf and listof.item in ("f", "i"):
+                self.emit(f"_n = rt.steps + _len({items})")     # iterate's charge for a list
+                self.emit("rt.steps = _n")
+                self.emit("if _n >= rt.next_check: rt._check_budget()")
+                return self.minmax_list(fn, items, node, t)
+            self.raising(f"{t} = {self.k(fn)}.impl(rt, [{items}], {{}})", node.span)
             self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
             return t
         if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
@@ -155,6 +165,22 @@ class CallEmitter:
         args, kwargs = self.arguments(node)
         self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
         self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def minmax_list(self, fn: B.Builtin, items: str, node, t: str) -> str:
+        """``min(items)`` / ``max(items)`` of a list whose items ``_minmax`` has charged: the
+        deep check of each item (none needed for a list of numbers or strs), CPython's own
+        min or max, the allocation check of its result."""
+        listof = self.kind(items)
+        known = listof.item if type(listof) is ListOf else None
+        if known is None:
+            self.emit(f"for _v in {items}:")
+            self.emit("    if _type(_v) in _CONT: rt.deep_check(_v)")
+        self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({items})", node.span)
+        if known in ("f", "i"):
+            self.mark(t, known)
+        else:
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
         return t
 
     def call_random(self, fn: B.Builtin, node, t: str) -> str:

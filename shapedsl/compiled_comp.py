@@ -7,6 +7,7 @@ from __future__ import annotations
 
 from shapedsl import ir
 from shapedsl import steps as STEPS
+from shapedsl.compiled_spec import ListOf
 
 
 class ComprehensionEmitter:
@@ -23,27 +24,32 @@ class ComprehensionEmitter:
         fname = self.tmp()
         saved_bound, saved_loops = set(self.bound), self.loops
         self.loops = []
+        self.outer.append(frozenset(saved_bound))    # the enclosing scope's names bound now
         self.emit(f"def {fname}({it}):")
         with self.block():
             out = None
             if node.kind is not ir.CompKind.GEN or collect:
                 out = self.tmp()
                 self.emit(f"{out} = {'{}' if node.kind is ir.CompKind.DICT else '[]'}")
-            saved_assigned = self.assigned
-            self.assigned = set()
+            saved_assigned, saved_items = self.assigned, self.comp_items
+            self.assigned, self.comp_items = set(), []
             for g in gens:
                 for name in (n.id for n in ir.target_names(g.target)):
                     self.bound.discard(name)
                     self.emit(f"{self.local(name)} = _U")
             self.comp_level(node, 0, it, out, collect, self.item_kind(first))
-            self.assigned = saved_assigned
+            items = self.comp_items
+            self.assigned, self.comp_items = saved_assigned, saved_items
             if out:
                 self.emit(f"return {out}")
+        self.outer.pop()
         self.bound, self.loops = saved_bound, saved_loops
         t = self.tmp()
         self.emit(f"{t} = {fname}({it})")
         if node.kind is not ir.CompKind.GEN:
             self.emit(f"rt.alloc(_check_size({t}, _L))")
+        if (node.kind is ir.CompKind.LIST or collect) and len(items) == 1 and items[0] in ("f", "i", "s"):
+            self.lists[t] = ListOf(items[0])       # every item it appends has this kind
         return t
 
     def item_kind(self, src: str):
@@ -51,6 +57,8 @@ class ComprehensionEmitter:
         if src in self.ranges:
             return "i"
         shape = self.kind(src)
+        if type(shape) is ListOf:
+            return shape.item
         if type(shape) is tuple and shape and shape.count(shape[0]) == len(shape):
             return shape[0]
         return None
@@ -80,9 +88,12 @@ class ComprehensionEmitter:
                     self.emit(f"if _type({key}) in _CONT: rt.key_check({key})")
                     self.raising(f"{out}[{key}] = {value}", node.span)
                 elif node.kind is ir.CompKind.LIST:
-                    self.emit(f"{out}.append({self.ex(node.elt)})")
+                    v = self.ex(node.elt)
+                    self.comp_items.append(self.kind(v))
+                    self.emit(f"{out}.append({v})")
                 elif collect:
                     v = self.ex(node.elt)
+                    self.comp_items.append(self.kind(v))
                     self.charge_step(STEPS.ITEM)
                     self.emit(f"{out}.append({v})")
                 else:

@@ -17,6 +17,7 @@ that every binding of an assumed local produces its kind.
 """
 from __future__ import annotations
 
+from dataclasses import dataclass
 from typing import Optional
 
 from shapedsl import ir
@@ -28,6 +29,17 @@ from shapedsl.values import FIELDS, CoordFrame
 
 class Unsupported(Exception):
     """The generator does not translate this construct; the function runs on the interpreter."""
+
+
+@dataclass(frozen=True)
+class ListOf:
+    """The kind of a list whose every item has kind ``item`` ("f", "i" or "s"): a fresh list
+    display or list comprehension of such items, or a local list that is sealed
+    (:func:`sealed_lists`) and only ever bound to such lists and appended such items."""
+    item: str
+
+
+EMPTY_LIST = ListOf(None)      # a binding of ``[]``: a list of any item kind
 
 
 def spec_types(fn: UserFunction) -> Optional[tuple]:
@@ -59,29 +71,83 @@ _KIND = {FLOAT: "f", INT: "i", STR: "s"}
 def spec_kinds(fn: UserFunction, spec: tuple) -> tuple[dict, bool]:
     """What ``_spec`` of top-level ``fn`` knows, from :func:`shapedsl.infer.infer_specialised`
     seeded with ``spec`` (:func:`spec_types`; a parameter with no assumption is unknown):
-    ``({name: "f" | "i" | "s"}, hoist)`` for every name whose every binding, in the function
-    and in any comprehension or nested function (they share the generated code's local names),
-    infer types exactly float, int (never bool) or str; ``hoist``: the frame parameter is never
-    rebound (its fields can be read once, at entry)."""
+    ``({name: "f" | "i" | "s" | ListOf}, hoist)`` for every name whose every binding, in the
+    function and in any comprehension or nested function (they share the generated code's local
+    names), infer types exactly float, int (never bool) or str, and ``ListOf(item)`` for a
+    sealed list (:func:`sealed_lists`) infer types a list of such items; ``hoist``: the frame
+    parameter is never rebound (its fields can be read once, at entry)."""
     state = fn.module
     if state.types is None:                   # a module not loaded through Library
         state.types = infer_module(state.module)
     d = fn.defn
     ft = infer_specialised(d, state.types, {p.name: _SEED.get(t, UNKNOWN) for p, t in zip(d.params, spec)})
     bound: dict[str, Type] = {p.name: ft.variables.get(p.name, UNKNOWN) for p in d.params}
-    rebound = set()
+    nested = rebound_nested(d)                # inferred per call, not here: nothing known
+    bound.update(dict.fromkeys(nested, UNKNOWN))
+    rebound = set(nested)
     for node in ir.walk(d.body):
-        if isinstance(node, ir.FunctionDef):  # inferred per call, not here: nothing known
-            for name in (node.name, *(p.name for p in node.params), *node.locals):
-                bound[name] = UNKNOWN
-                rebound.add(name)
         for target in _targets(node):
             for name in ir.target_names(target):
                 bound[name.id] = join(bound.get(name.id, NEVER), ft.of(name))
                 rebound.add(name.id)
     kinds = {name: _KIND[t] for name, t in bound.items() if t in _KIND}
+    for name in sealed_lists(d) - nested:     # infer's list type counts the appends too
+        t = ft.variables.get(name, UNKNOWN)
+        if t.kind == "list" and t.args[0] in _KIND:
+            kinds[name] = ListOf(_KIND[t.args[0]])
     frame = d.params[0].name if spec[0] is CoordFrame else None
     return kinds, frame is not None and frame not in rebound and bound[frame] == FLOAT_FRAME
+
+
+# built-ins that only read a list passed as their one positional argument (or, zip, any)
+_READERS = frozenset(("len", "min", "max", "sum", "sorted", "enumerate", "list", "tuple", "zip", "any", "all"))
+
+
+def sealed_lists(d: ir.FunctionDef) -> set:
+    """The local names of ``d`` (and of the comprehensions and nested functions in it, which
+    share the generated code's local names) that no list can escape through: every read of
+    such a name indexes it (``xs[i]``, never as an assignment target), iterates it (``for``,
+    a comprehension), appends one item to it (``xs.append(v)``) or is an argument of a reading
+    built-in (:data:`_READERS`).  No other code can then hold the list, so its items are what
+    its bindings and appends put there (``compiled_spec``'s soundness check sees all of those)."""
+    nodes = list(ir.walk(d))
+    stored = {id(t) for n in nodes for t in _targets(n) for t in _subscripts(t)}
+    allowed, names = set(), set()
+    for n in nodes:
+        if type(n) is ir.Subscript and id(n) not in stored and type(n.value) is ir.Name:
+            allowed.add(id(n.value))
+        elif type(n) in (ir.For, ir.CompFor) and type(n.iter) is ir.Name:
+            allowed.add(id(n.iter))
+        elif type(n) is ir.Call and not n.keywords:
+            f = n.func
+            if type(f) is ir.Attribute and f.attr == "append" and type(f.value) is ir.Name and len(n.args) == 1:
+                allowed.add(id(f.value))
+            elif type(f) is ir.Name and f.scope is Scope.BUILTIN and f.id in _READERS:
+                allowed.update(id(a) for a in n.args if type(a) is ir.Name)
+        for t in _targets(n):
+            allowed.update(id(x) for x in ir.target_names(t))
+        if type(n) is ir.Name and n.scope is Scope.LOCAL:
+            names.add(n.id)
+    escaped = {n.id for n in nodes if type(n) is ir.Name and n.scope is Scope.LOCAL and id(n) not in allowed}
+    return names - escaped
+
+
+def rebound_nested(d: ir.FunctionDef) -> set:
+    """The names nested functions of ``d`` bind (their parameters, locals and own names)."""
+    out = set()
+    for node in ir.walk(d.body):
+        if isinstance(node, ir.FunctionDef):
+            out.update((node.name, *(p.name for p in node.params), *node.locals))
+    return out
+
+
+def _subscripts(target) -> list:
+    """The subscripts a binding target stores into."""
+    if type(target) is ir.Subscript:
+        return [target]
+    if type(target) is ir.TupleTarget:
+        return [s for t in target.elts for s in _subscripts(t)]
+    return []
 
 
 def _targets(node) -> tuple:
@@ -135,7 +201,8 @@ class SpecialisingEmitter:
         kinds = {self.local(name): k for name, k in kinds.items()}
         for _ in range(_MAX_EMISSIONS):
             lines = self.emit_pass("_spec", spec, kinds, hoist)
-            unseen = {py for py, k in kinds.items() if any(site != k for site in self.sites.get(py, ()))}
+            unseen = {py for py, k in kinds.items() if any(site != k and not (site == EMPTY_LIST and type(k) is ListOf)
+                                                           for site in self.sites.get(py, ()))}
             if hoist and len(self.sites.get(self.frame_py, ())) != 1:
                 return None                    # a rebinding spec_kinds missed (never expected)
             if not unseen:
@@ -150,7 +217,8 @@ class SpecialisingEmitter:
         self.floats = {py for py, k in kinds.items() if k == "f"}
         self.strs = {py for py, k in kinds.items() if k == "s"}
         self.ints = {py for py, k in kinds.items() if k == "i"}
-        self.seqs, self.ranges = {}, set()
+        self.seqs, self.ranges, self.displays, self.comp_items = {}, set(), set(), []
+        self.lists = {py: k for py, k in kinds.items() if type(k) is ListOf}
         self.frame_py = self.local(self.fn.defn.params[0].name) if hoist else None
         self.hoisted = set()
         if hoist:
@@ -159,20 +227,33 @@ class SpecialisingEmitter:
         return self.lines
 
     def site(self, py: str, kind) -> None:
-        """An assignment of local ``py`` (parameters included) with a value of ``kind`` (only
-        "f", "i" and "s" count: a list display's item kinds are not kept, a local's list may change)."""
-        self.sites.setdefault(py, []).append(kind if kind in ("f", "i", "s") else None)
+        """An assignment of local ``py`` (parameters included) with a value of ``kind``, or an
+        append to it of an item of kind ``ListOf(item)``: only "f", "i", "s" and lists of them
+        count (a display's item kinds are not kept, a local's list may change)."""
+        self.sites.setdefault(py, []).append(kind if kind in ("f", "i", "s") or type(kind) is ListOf else None)
+
+    def list_kind(self, v: str):
+        """``ListOf(item)`` when ``v`` holds a list of items of that kind (see :class:`ListOf`)."""
+        k = self.lists.get(v)
+        if k is None and v in self.seqs and v in self.displays:
+            items = self.seqs[v]
+            if not items:
+                return EMPTY_LIST
+            if items.count(items[0]) == len(items) and items[0] in ("f", "i", "s"):
+                return ListOf(items[0])
+        return k
 
     def kind(self, v: str):
         """What expression ``v`` is known to hold: "f" a float, "i" an int, "s" a str, a tuple
-        of item kinds (a fresh list or tuple display), or None."""
+        of item kinds (a fresh list or tuple display), a :class:`ListOf`, or None."""
         if v in self.floats or type(self.known.get(v)) is float:
             return "f"
         if v in self.ints or type(self.known.get(v)) is int:
             return "i"
         if v in self.strs or (v.startswith("_k") and type(self.ns.get(v)) is str):
             return "s"
-        return self.seqs.get(v)
+        shape = self.seqs.get(v)
+        return self.lists.get(v) if shape is None else shape
 
     def scalar_node(self, node) -> bool:
         """Whether IR name or attribute ``node`` is known to hold a number or a str (a local of
@@ -194,3 +275,5 @@ class SpecialisingEmitter:
             self.strs.add(t)
         elif type(kind) is tuple:
             self.seqs[t] = kind
+        elif type(kind) is ListOf:
+            self.lists[t] = kind

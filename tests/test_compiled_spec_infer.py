@@ -67,6 +67,7 @@ from typing import List
 
 def g(CF: CoordFrame, d: float = 0.5) -> List[Part]:
     zs = [CF.z_pos, CF.z_pos + d]
+    seen = [zs]
     parts = []
     for z in zs:
         w = CF.width * d
@@ -76,14 +77,19 @@ def g(CF: CoordFrame, d: float = 0.5) -> List[Part]:
 
 
 def test_a_kind_the_emitter_cannot_carry_is_dropped_alone():
-    # infer knows z is a float (an item of a list of floats); the emitter does not trust a local
-    # list's items, so z loses its kind and _spec keeps the others (and the hoisted frame)
+    # infer knows z is a float (an item of a list of floats); zs is not sealed (another list
+    # holds it: compiled_spec.sealed_lists), so the emitter does not trust its items, z loses
+    # its kind and _spec keeps the others (and the hoisted frame)
     lib = shapedsl.compile_library(LIST_ITEMS, filename="<t>")
     fn = lib.state.globals["g"]
     kinds, hoist = compiled_spec.spec_kinds(fn, compiled_spec.spec_types(fn))
     assert kinds["z"] == "f" and kinds["w"] == "f" and hoist
+    assert "zs" not in kinds
     src = spec_source(lib, "g")
     assert "_hf_width" in src
+    assert "_new_float_part" not in src         # z: the one field not known to be a float
+    sealed = shapedsl.compile_library(LIST_ITEMS.replace("    seen = [zs]\n", ""), filename="<t>")
+    assert "_new_float_part" in spec_source(sealed, "g")
     frame = shapedsl.CoordFrame(1.0, 0.8, 0.9, 0.0, 0.1, 0.0)
     lib.engine = "interpreter"
     want = [p._state() for p in lib.call("g", frame)]

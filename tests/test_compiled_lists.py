@@ -1,0 +1,148 @@
+"""The compiled path's sealed lists and bound free variables: a local list no other code can
+hold (compiled_spec.sealed_lists) whose items infer types float, int or str gives its items'
+kind to ``xs[i]``, ``for x in xs`` and ``min(xs)`` in ``_spec``, only while every binding and
+append the emitter sees puts such items there; a name an enclosing scope has bound when a
+comprehension or nested function is made is read without the unbound check.  Each case runs
+on the interpreter and the compiled path with the same outcome, limits included."""
+from __future__ import annotations
+
+import pytest
+
+import shapedsl
+from shapedsl import compiled_spec
+from shapedsl.compiled_rt import compile_function
+from shapedsl.compiled_spec import ListOf, sealed_lists
+from shapedsl.infer import FLOAT, infer_specialised, list_of
+from test_compiled import both
+
+FRAME = shapedsl.CoordFrame(1.0, 0.8, 0.9, 0.0, 0.1, 0.0)
+
+SEALED = '''
+import math
+from typing import List
+
+def arms(CF: CoordFrame, n: int = 4, w: float = 0.1) -> List[Part]:
+    us = [math.sin(2 * math.pi * i / n) for i in range(n)]
+    vs = []
+    for i in range(n):
+        vs.append(math.cos(2 * math.pi * i / n))
+    lo = min(us)
+    span = max(vs) - min(vs)
+    parts = []
+    for i in range(n):
+        x = (us[i] - lo) * CF.width + w
+        z = vs[i] / span - lo
+        parts.append(make_part("arm", w, 0.1, w, x, CF.y_pos, z))
+    for u in us:
+        parts.append(make_part("u", w, 0.1, w, u + 1.0, CF.y_pos, CF.z_pos))
+    return parts
+'''
+
+
+def spec_source(lib, name) -> str:
+    entry, reason, src = compile_function(lib.state.globals[name], lib.limits)
+    assert entry is not None, reason
+    assert entry.spec is not None
+    return src.split("def _entry")[0]
+
+
+def kinds_of(lib, name) -> dict:
+    fn = lib.state.globals[name]
+    return compiled_spec.spec_kinds(fn, compiled_spec.spec_types(fn))[0]
+
+
+def test_sealed_list_items_have_their_kind():
+    lib = shapedsl.compile_library(SEALED, filename="<t>")
+    kinds = kinds_of(lib, "arms")
+    assert kinds["us"] == kinds["vs"] == ListOf("f")
+    src = spec_source(lib, "arms")
+    assert ".impl(rt" not in src                 # min(us), max(vs): CPython's min and max, charged
+    assert "_INDEXABLE" not in src               # us[i] with an int i: the list's item
+    assert "_check_int" not in src               # us[i] - lo, u + 1.0: floats, no int64 check
+    for n in (0, 1, 3, 6):                       # n = 0: min() of an empty list, at its span
+        both(lib, "arms", FRAME, n=n)
+    for steps in (5, 12, 30, 31, 32, 60):        # the same limit at the same statement
+        both(lib, "arms", FRAME, limits=shapedsl.Limits(steps=steps))
+    both(lib, "arms", FRAME, limits=shapedsl.Limits(memory_cells=12))
+
+
+ESCAPES = '''
+def keep(xs):
+    return xs
+
+def f(a: float):
+    ok = [a, a]
+    returned = [a]
+    passed = [a]
+    aliased = [a]
+    stored = [a]
+    added = [a]
+    nested = [a]
+    other = aliased
+    stored[0] = 1
+    keep(passed)
+    b = added + [a]
+    def g(nested):
+        return nested
+    return ok[0] + len(ok) + min(ok) + sum(ok), returned
+'''
+
+
+def test_a_list_other_code_can_hold_is_not_sealed():
+    lib = shapedsl.compile_library(ESCAPES, filename="<t>")
+    sealed = sealed_lists(lib.state.globals["f"].defn)
+    assert "ok" in sealed
+    for name in ("returned", "passed", "aliased", "stored", "added"):
+        assert name not in sealed, name
+    kinds = kinds_of(lib, "f")
+    assert kinds["ok"] == ListOf("f")
+    assert "nested" not in kinds                 # a nested function's parameter shares the name
+    both(lib, "f", 0.5, raw=True)
+
+
+APPENDS = '''
+def f(a: float, k: int):
+    xs = [a]
+    xs.append(k)
+    return max(xs) * 1
+'''
+
+
+def test_an_append_the_emitter_cannot_show_drops_the_kind(monkeypatch):
+    # infer joins float and int items (no ListOf); told it is a list[float], the soundness check
+    # still sees the int appended, drops the kind, and _spec returns CPython's int
+    def wrong(fn, types, params, enclosing=None):
+        ft = infer_specialised(fn, types, params, enclosing)
+        ft.variables["xs"] = list_of(FLOAT)
+        return ft
+    lib = shapedsl.compile_library(APPENDS, filename="<t>")
+    assert "xs" not in kinds_of(lib, "f")
+    monkeypatch.setattr(compiled_spec, "infer_specialised", wrong)
+    lib = shapedsl.compile_library(APPENDS, filename="<t>")
+    assert kinds_of(lib, "f")["xs"] == ListOf("f")
+    assert ".impl(rt" in spec_source(lib, "f")  # max(xs) of an unknown list: the built-in's own
+    assert both(lib, "f", 0.5, 3, raw=True) == ("ok", "3")
+
+
+FREE = '''
+def f(a: float, late: bool):
+    b = a * 2.0
+    def g(u: float):
+        return u + b + c
+    if late:
+        r = g(a)
+    c = a + 1.0
+    ys = [b + v for v in [a, c]]
+    return g(a) + ys[1]
+'''
+
+
+@pytest.mark.parametrize("late", [False, True])
+def test_free_names_bound_before_are_not_checked(late):
+    lib = shapedsl.compile_library(FREE, filename="<t>")
+    src = spec_source(lib, "f")
+    # g reads b (bound before the def: no check) and c (bound after: checked when read);
+    # the comprehension reads b and c, both bound by then
+    assert src.count(" is _U: raise _unbound(") == 1
+    out = both(lib, "f", 0.5, late, raw=True)
+    assert out[0] == ("raise" if late else "ok")
