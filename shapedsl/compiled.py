@@ -38,7 +38,7 @@ from shapedsl.limits import Limits
 from shapedsl.compiled_calls import CallEmitter, _constant
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_ops import OperatorEmitter
-from shapedsl.compiled_spec import SpecialisingEmitter, Unsupported
+from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list
 from shapedsl.compiled_cost import static_cost
 from shapedsl.values import FIELDS
 
@@ -66,8 +66,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.strs: set[str] = set()          # ... a str
         self.ints: set[str] = set()          # ... an int (never a bool)
         self.ranges: set[str] = set()        # ... a range (its items are ints)
-        self.seqs: dict[str, tuple] = {}     # fresh list or tuple displays: the kind of each item
-        self.displays: set[str] = set()      # ... those that are lists
+        self.seqs: dict[str, tuple] = {}     # tuples (displays, tuple locals): the kind of each item
+        self.iters: dict[str, object] = {}   # enumerate objects: the kind of their items
         self.lists: dict[str, object] = {}   # lists whose items have one kind (compiled_spec.ListOf)
         self.comp_items: list = []           # the item kinds a list comprehension appends
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
@@ -363,7 +363,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
                 raise Unsupported("assignment to a global")
             py = self.local(t.id)
             self.emit(f"{py} = {v}")
-            self.site(py, self.list_kind(v) or self.kind(v))
+            self.site(py, self.kind(v))
             self.bound.add(t.id)
             self.assigned.add(t.id)
         elif kind is ir.TupleTarget:
@@ -477,10 +477,15 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
-        listof = self.lists.get(v)
-        if listof is not None and listof.item is not None and self.kind(i) == "i":
+        shape, index = self.kind(v), self.known.get(i)
+        if type(shape) is ListOf and shape.item is not None and self.kind(i) == "i":
             self.raising(f"{t} = {v}[{i}]", node.span)     # a list, indexed by an int: an item
-            self.mark(t, listof.item)
+            self.mark(t, shape.item)
+            return t
+        if type(shape) is tuple and type(index) is int:      # a tuple, a constant index
+            self.raising(f"{t} = {v}[{i}]", node.span)
+            if -len(shape) <= index < len(shape):
+                self.mark(t, shape[index])
             return t
         # a dict hashes its key in C: a container key goes through rt.subscript (key_check);
         # an index known to be a number or a str is neither a slice nor a container
@@ -504,8 +509,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         t = self.tmp()
         self.emit(f"{t} = [{', '.join(elts)}]")
         self.cells(len(elts) + 1)
-        self.seqs[t] = tuple(self.kind(e) for e in elts)
-        self.displays.add(t)
+        self.lists[t] = common_list([self.kind(e) for e in elts])
         return t
 
     def e_TupleExpr(self, node):

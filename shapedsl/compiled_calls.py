@@ -11,7 +11,7 @@ from shapedsl import builtins as B
 from shapedsl import ir
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
-from shapedsl.compiled_spec import ListOf
+from shapedsl.compiled_spec import ListOf, is_shape
 from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
@@ -102,7 +102,7 @@ class CallEmitter:
         if is_append:
             a = self.ex(node.args[0])
             if recv in self.lists and type(f.value) is ir.Name:    # a sealed local list: a binding
-                self.site(recv, ListOf(self.kind(a)) if self.kind(a) in ("f", "i", "s") else None)
+                self.site(recv, ListOf(self.kind(a)) if is_shape(self.kind(a)) else None)
             self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
             self.emit(f"    {recv}.append({a})")
             self.emit("    rt.cells += 1")
@@ -130,6 +130,8 @@ class CallEmitter:
                 self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
             if fn.name == "range":
                 self.ranges.add(t)
+            elif fn.name == "enumerate" and self.item_kind(args[0]) is not None:
+                self.iters[t] = ("i", self.item_kind(args[0]))     # (index, item) tuples
             elif fn.name in ("len", "int") or (fn.name == "round" and len(args) == 1):
                 self.ints.add(t)
             return t
@@ -206,10 +208,10 @@ class CallEmitter:
                 self.emit(f"if not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
                 self.ints.add(t)
         if method == "choice":
-            shape = self.kind(args[0])    # a display: the chosen item has their common kind
-            if type(shape) is tuple and shape and shape.count(shape[0]) == len(shape) and shape[0] in ("f", "s"):
-                self.mark(t, shape[0])
-                if shape[0] == "s":          # what rt.alloc charges for a str
+            common = self.item_kind(args[0])    # a display: the chosen item has their common kind
+            if common in ("f", "s"):
+                self.mark(t, common)
+                if common == "s":            # what rt.alloc charges for a str
                     mc = self.limits.memory_cells
                     self.emit(f"rt.cells += (_len({t}) >> 3) + 1")
                     self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "

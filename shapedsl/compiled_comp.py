@@ -7,7 +7,7 @@ from __future__ import annotations
 
 from shapedsl import ir
 from shapedsl import steps as STEPS
-from shapedsl.compiled_spec import ListOf
+from shapedsl.compiled_spec import ListOf, is_shape
 
 
 class ComprehensionEmitter:
@@ -48,7 +48,7 @@ class ComprehensionEmitter:
         self.emit(f"{t} = {fname}({it})")
         if node.kind is not ir.CompKind.GEN:
             self.emit(f"rt.alloc(_check_size({t}, _L))")
-        if (node.kind is ir.CompKind.LIST or collect) and len(items) == 1 and items[0] in ("f", "i", "s"):
+        if (node.kind is ir.CompKind.LIST or collect) and len(items) == 1 and is_shape(items[0]):
             self.lists[t] = ListOf(items[0])       # every item it appends has this kind
         return t
 
@@ -56,6 +56,8 @@ class ComprehensionEmitter:
         """The kind of every item of ``src`` (a range's, or a display's common one), or None."""
         if src in self.ranges:
             return "i"
+        if src in self.iters:
+            return self.iters[src]
         shape = self.kind(src)
         if type(shape) is ListOf:
             return shape.item

@@ -8,6 +8,7 @@ interpreter otherwise, per function, so the two paths mix freely within one run.
 """
 from __future__ import annotations
 
+import warnings
 from typing import Callable, Optional
 
 from shapedsl import builtins as B
@@ -146,7 +147,10 @@ def compile_function(fn: UserFunction, limits: Limits) -> tuple[Optional[Callabl
     except RecursionError:
         return None, "expression nested too deep for the generator", ""
     try:
-        exec(compile(src, f"<shapedsl compiled {fn.name}>", "exec"), ns)   # source generated from IR only
+        with warnings.catch_warnings():     # `None[1]` after a NameError that always raises first
+            warnings.simplefilter("ignore", SyntaxWarning)
+            code = compile(src, f"<shapedsl compiled {fn.name}>", "exec")
+        exec(code, ns)                      # source generated from IR only
     except (SyntaxError, RecursionError, MemoryError, ValueError) as exc:
         return None, f"generated code does not compile: {type(exc).__name__}: {exc}", src
     entry = ns["_entry"]

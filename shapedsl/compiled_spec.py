@@ -5,10 +5,11 @@ A top-level function with float, int, str or frame parameters is emitted twice: 
 ``_entry`` and ``_spec``, which assumes every such parameter holds exactly that type (a frame:
 a CoordFrame of floats).  ``_entry`` starts with that test and calls ``_spec`` when it holds;
 the fast lane (``shapedsl.fastcall``) calls ``_spec`` itself when its own argument checks prove
-it.  Knowing kinds ("f" float, "i" int, "s" str, the item kinds of a fresh display) lets the
-emitter drop type guards, int64 checks on float results, container walks of scalars and the
-formatting dispatch of f-strings, and mark parts made of floats valid at creation; it never
-changes what is computed or charged.
+it.  Knowing kinds ("f" float, "i" int, "s" str, a tuple's item kinds, a sealed list's item
+kind: :class:`ListOf`) lets the emitter drop type guards, int64 checks on float results,
+container walks of scalars and the formatting dispatch of f-strings, call CPython's min/max on
+lists of numbers, and mark parts made of floats valid at creation; it never changes what is
+computed or charged.
 
 The kinds of locals are read from the one type inference, :func:`shapedsl.infer.infer_specialised`
 seeded with the parameters' types (:func:`spec_kinds`); the emitter's own tracking only covers
@@ -36,10 +37,24 @@ class ListOf:
     """The kind of a list whose every item has kind ``item`` ("f", "i" or "s"): a fresh list
     display or list comprehension of such items, or a local list that is sealed
     (:func:`sealed_lists`) and only ever bound to such lists and appended such items."""
-    item: str
+    item: object               # "f", "i", "s", a tuple of such kinds (a tuple's items), or None
 
 
 EMPTY_LIST = ListOf(None)      # a binding of ``[]``: a list of any item kind
+
+
+def is_shape(kind) -> bool:
+    """Whether ``kind`` is one a sealed list's items, a tuple's items or a local can have:
+    "f", "i", "s", or a tuple of such kinds (nested tuples too)."""
+    return kind in ("f", "i", "s") or (type(kind) is tuple and all(is_shape(k) for k in kind))
+
+
+def common_list(items: list) -> Optional[ListOf]:
+    """The kind of a fresh list of items of kinds ``items``: ``ListOf`` their common kind,
+    :data:`EMPTY_LIST` when there are none, None when they differ or are unknown."""
+    if not items:
+        return EMPTY_LIST
+    return ListOf(items[0]) if is_shape(items[0]) and items.count(items[0]) == len(items) else None
 
 
 def spec_types(fn: UserFunction) -> Optional[tuple]:
@@ -68,6 +83,17 @@ _SEED = {float: FLOAT, int: INT, str: STR, CoordFrame: FLOAT_FRAME}
 _KIND = {FLOAT: "f", INT: "i", STR: "s"}
 
 
+def _shape(t: Type):
+    """The kind for infer's type ``t``: "f", "i", "s", a tuple of kinds for a tuple of such
+    types (see :func:`is_shape`), or None."""
+    if t in _KIND:
+        return _KIND[t]
+    if t.kind == "tuple" and t.args:
+        items = tuple(_shape(a) for a in t.args)
+        return items if None not in items else None
+    return None
+
+
 def spec_kinds(fn: UserFunction, spec: tuple) -> tuple[dict, bool]:
     """What ``_spec`` of top-level ``fn`` knows, from :func:`shapedsl.infer.infer_specialised`
     seeded with ``spec`` (:func:`spec_types`; a parameter with no assumption is unknown):
@@ -90,11 +116,11 @@ def spec_kinds(fn: UserFunction, spec: tuple) -> tuple[dict, bool]:
             for name in ir.target_names(target):
                 bound[name.id] = join(bound.get(name.id, NEVER), ft.of(name))
                 rebound.add(name.id)
-    kinds = {name: _KIND[t] for name, t in bound.items() if t in _KIND}
+    kinds = {name: _shape(t) for name, t in bound.items() if _shape(t) is not None}
     for name in sealed_lists(d) - nested:     # infer's list type counts the appends too
         t = ft.variables.get(name, UNKNOWN)
-        if t.kind == "list" and t.args[0] in _KIND:
-            kinds[name] = ListOf(_KIND[t.args[0]])
+        if t.kind == "list" and _shape(t.args[0]) is not None:
+            kinds[name] = ListOf(_shape(t.args[0]))
     frame = d.params[0].name if spec[0] is CoordFrame else None
     return kinds, frame is not None and frame not in rebound and bound[frame] == FLOAT_FRAME
 
@@ -212,12 +238,14 @@ class SpecialisingEmitter:
 
     def emit_pass(self, name: str, spec: Optional[tuple], kinds: dict, hoist: bool) -> list:
         """One emission of the top-level function as ``def name``; ``kinds``: locals known to
-        hold a float ("f") or a str ("s") whenever they are bound."""
+        hold a float ("f"), an int ("i"), a str ("s"), a tuple of such (a tuple of their kinds)
+        or a sealed list of such (:class:`ListOf`) whenever they are bound."""
         self.lines, self.ind, self.spec, self.sites = [], 0, spec, {}
         self.floats = {py for py, k in kinds.items() if k == "f"}
         self.strs = {py for py, k in kinds.items() if k == "s"}
         self.ints = {py for py, k in kinds.items() if k == "i"}
-        self.seqs, self.ranges, self.displays, self.comp_items = {}, set(), set(), []
+        self.ranges, self.iters, self.comp_items = set(), {}, []
+        self.seqs = {py: k for py, k in kinds.items() if type(k) is tuple}
         self.lists = {py: k for py, k in kinds.items() if type(k) is ListOf}
         self.frame_py = self.local(self.fn.defn.params[0].name) if hoist else None
         self.hoisted = set()
@@ -230,22 +258,11 @@ class SpecialisingEmitter:
         """An assignment of local ``py`` (parameters included) with a value of ``kind``, or an
         append to it of an item of kind ``ListOf(item)``: only "f", "i", "s" and lists of them
         count (a display's item kinds are not kept, a local's list may change)."""
-        self.sites.setdefault(py, []).append(kind if kind in ("f", "i", "s") or type(kind) is ListOf else None)
-
-    def list_kind(self, v: str):
-        """``ListOf(item)`` when ``v`` holds a list of items of that kind (see :class:`ListOf`)."""
-        k = self.lists.get(v)
-        if k is None and v in self.seqs and v in self.displays:
-            items = self.seqs[v]
-            if not items:
-                return EMPTY_LIST
-            if items.count(items[0]) == len(items) and items[0] in ("f", "i", "s"):
-                return ListOf(items[0])
-        return k
+        self.sites.setdefault(py, []).append(kind if is_shape(kind) or type(kind) is ListOf else None)
 
     def kind(self, v: str):
         """What expression ``v`` is known to hold: "f" a float, "i" an int, "s" a str, a tuple
-        of item kinds (a fresh list or tuple display), a :class:`ListOf`, or None."""
+        of item kinds (a tuple), a :class:`ListOf` (a list), or None."""
         if v in self.floats or type(self.known.get(v)) is float:
             return "f"
         if v in self.ints or type(self.known.get(v)) is int:

@@ -146,3 +146,34 @@ def test_free_names_bound_before_are_not_checked(late):
     assert src.count(" is _U: raise _unbound(") == 1
     out = both(lib, "f", 0.5, late, raw=True)
     assert out[0] == ("raise" if late else "ok")
+
+
+TUPLES = '''
+import math
+from typing import List
+
+def star(CF: CoordFrame, n: int = 5, w: float = 0.1) -> List[Part]:
+    dirs = [(math.sin(2 * math.pi * i / n), math.cos(2 * math.pi * i / n)) for i in range(n)]
+    lo = min(0.0, min(d[0] for d in dirs))
+    parts = []
+    for i, (ux, uz) in enumerate(dirs):
+        parts.append(make_part(f"leg_{i}", w, 0.1, w, (ux - lo) * CF.width, CF.y_pos, uz + d[1] * 0.0))
+    return parts
+'''
+
+
+def test_tuple_items_of_a_sealed_list_have_their_kinds():
+    # d is a tuple of two floats, dirs a sealed list of them: d[0], the unpacked ux and uz, and
+    # the min of the collected generator are floats; d read after the comprehension is unbound
+    lib = shapedsl.compile_library(TUPLES.replace("uz + d[1] * 0.0", "uz"), filename="<t>")
+    kinds = kinds_of(lib, "star")
+    assert kinds["dirs"] == ListOf(("f", "f")) and kinds["d"] == ("f", "f")
+    assert kinds["ux"] == kinds["uz"] == kinds["lo"] == "f"
+    src = spec_source(lib, "star")
+    assert "_check_int" not in src and ".impl(rt" not in src and "deep_check" not in src
+    for n in (0, 1, 5):
+        both(lib, "star", FRAME, n=n)
+    for steps in (4, 9, 20, 21, 40):
+        both(lib, "star", FRAME, limits=shapedsl.Limits(steps=steps))
+    unbound = shapedsl.compile_library(TUPLES, filename="<t>")
+    assert both(unbound, "star", FRAME)[0] == "raise"
