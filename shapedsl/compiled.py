@@ -70,6 +70,9 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.iters: dict[str, object] = {}   # enumerate objects: the kind of their items
         self.lists: dict[str, object] = {}   # lists whose items have one kind (compiled_spec.ListOf)
         self.comp_items: list = []           # the item kinds a list comprehension appends
+        self.ret_kinds: list = []            # per function being generated: its returns' kinds
+        self.nested_sigs: dict = {}          # nested functions to specialise (compiled_spec.nested_signatures)
+        self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds, return kind)
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
         self.precharged = False              # emitting a segment whose steps are charged (stmts)
         # the specialised entry (see compile): per parameter of the top-level function, the
@@ -136,13 +139,19 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("if _n >= rt.next_check: rt._check_budget()")
 
     # ------------------------------------------------------------ the function
-    def function(self, d: ir.FunctionDef, pyname: str, lib: bool, top: bool = False) -> None:
-        """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding."""
+    def function(self, d: ir.FunctionDef, pyname: str, lib: bool, top: bool = False, kinds=None):
+        """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding;
+        ``kinds``: per parameter of a nested function, the kind its specialised copy assumes
+        (callers pass only such values: ``compiled_spec.nested_signatures``).  Returns the kind
+        every return of the function gives, or None."""
         saved = (self.bound, self.loops, self.assigned)
         params = [self.local(p.name) for p in d.params]
         for i, py in enumerate(params):
             t = self.spec[i] if top and self.spec is not None else None
             self.site(py, {float: "f", int: "i", str: "s"}.get(t))
+        assumed = [(py, k) for py, k in zip(params, kinds or ()) if k is not None]
+        for py, k in assumed:
+            self.mark(py, k)
         if not top:        # a name bound where the def runs stays bound (no del): no check
             self.outer.append(frozenset(self.bound))
         self.bound, self.loops, self.assigned = {p.name for p in d.params}, [], set()
@@ -164,9 +173,15 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("try:")
         self.ind += 1
         self.rets.append((d.name, lib))
+        self.ret_kinds.append([])
         self.stmts(d.body)
         self.ret("None")
         self.rets.pop()
+        returned = self.ret_kinds.pop()
+        if d.body and type(d.body[-1]) is ir.Return:
+            returned.pop()                     # the fall-through `return None` never runs
+        for py, k in assumed:
+            (self.floats if k == "f" else self.ints if k == "i" else self.strs).discard(py)
         self.ind -= 1
         self.emit("finally:")
         self.emit("    rt.depth -= 1")
@@ -181,9 +196,13 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         if not top:
             self.outer.pop()
         self.bound, self.loops, self.assigned = saved
+        if returned and returned.count(returned[0]) == len(returned) and returned[0] in ("f", "i", "s"):
+            return returned[0]
+        return None
 
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
+        self.ret_kinds[-1].append(self.kind(value))
         if lib:
             # the value once (it may call functions), and the trace keeps its own copy of a
             # returned list, so a caller's in-place ``+=`` cannot change the recorded parts
@@ -328,7 +347,12 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         """A nested def: its defaults now, then a UserFunction whose entry is a Python closure."""
         defaults = [self.ex(p.default) for p in st.params if p.default is not None]
         pyname = self.tmp()
-        self.function(st, pyname, UserFunction(st, None, None, ()).is_library)
+        lib = UserFunction(st, None, None, ()).is_library
+        self.function(st, pyname, lib)
+        sig = self.nested_sigs.get(id(st))
+        if sig is not None:          # the copy for callers whose arguments have these kinds
+            special = f"{pyname}s"
+            self.nested_spec[st.name] = (special, sig, self.function(st, special, lib, kinds=sig))
         self.site(self.local(st.name), None)
         self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
         self.bound.add(st.name)

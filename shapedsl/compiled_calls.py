@@ -69,10 +69,17 @@ class CallEmitter:
             return self.call_builtin(target, node)
         if isinstance(target, UserFunction) and target.env is None:
             return self.call_user(target, node)
+        special = self.nested_spec.get(f.id) if type(f) is ir.Name and f.scope is Scope.LOCAL else None
         fv = self.ex(f)
         t = self.tmp()
         if not node.keywords:      # a nested function called with all its parameters: its entry
             vals = [self.ex(a) for a in node.args]
+            if special is not None and len(vals) == len(special[1]) \
+                    and all(k is None or self.kind(v) == k for v, k in zip(vals, special[1])):
+                # the name's one binding is that def: its copy for arguments of these kinds
+                self.emit(f"{t} = {special[0]}(rt{''.join(', ' + v for v in vals)})")
+                self.mark(t, special[2])
+                return t
             self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
                       f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
             self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")

@@ -95,13 +95,19 @@ def _shape(t: Type):
 
 
 def spec_kinds(fn: UserFunction, spec: tuple) -> tuple[dict, bool]:
+    """:func:`spec_analysis` without the nested functions' signatures."""
+    return spec_analysis(fn, spec)[:2]
+
+
+def spec_analysis(fn: UserFunction, spec: tuple) -> tuple[dict, bool, dict]:
     """What ``_spec`` of top-level ``fn`` knows, from :func:`shapedsl.infer.infer_specialised`
     seeded with ``spec`` (:func:`spec_types`; a parameter with no assumption is unknown):
     ``({name: "f" | "i" | "s" | ListOf}, hoist)`` for every name whose every binding, in the
     function and in any comprehension or nested function (they share the generated code's local
     names), infer types exactly float, int (never bool) or str, and ``ListOf(item)`` for a
     sealed list (:func:`sealed_lists`) infer types a list of such items; ``hoist``: the frame
-    parameter is never rebound (its fields can be read once, at entry)."""
+    parameter is never rebound (its fields can be read once, at entry); and
+    :func:`nested_signatures`."""
     state = fn.module
     if state.types is None:                   # a module not loaded through Library
         state.types = infer_module(state.module)
@@ -122,7 +128,46 @@ def spec_kinds(fn: UserFunction, spec: tuple) -> tuple[dict, bool]:
         if t.kind == "list" and _shape(t.args[0]) is not None:
             kinds[name] = ListOf(_shape(t.args[0]))
     frame = d.params[0].name if spec[0] is CoordFrame else None
-    return kinds, frame is not None and frame not in rebound and bound[frame] == FLOAT_FRAME
+    return kinds, frame is not None and frame not in rebound and bound[frame] == FLOAT_FRAME, nested_signatures(d, ft)
+
+
+def nested_signatures(d: ir.FunctionDef, ft) -> dict:
+    """Per nested function of ``d`` that ``_spec`` also emits specialised (the id of its
+    FunctionDef): the kind ("f", "i", "s" or None) infer gives each parameter at every call of
+    it by name.  Only for a helper bound by its def alone (so every local name that calls it
+    calls that def's function), without defaults, defining no function itself, rebinding no
+    parameter, called somewhere with all its arguments by position; a call site takes the
+    specialised copy only where the emitted arguments have these kinds."""
+    nodes = list(ir.walk(d))
+    count: dict[str, int] = {}
+    for n in nodes:
+        names = [t.id for x in _targets(n) for t in ir.target_names(x)]
+        if isinstance(n, ir.FunctionDef):
+            names += [p.name for p in n.params] + ([n.name] if n is not d else [])
+        for name in names:
+            count[name] = count.get(name, 0) + 1
+    calls: dict[str, list] = {}
+    for n in nodes:
+        if type(n) is ir.Call and type(n.func) is ir.Name and n.func.scope is Scope.LOCAL and not n.keywords:
+            calls.setdefault(n.func.id, []).append(n.args)
+    out = {}
+    for g in nodes:
+        if not isinstance(g, ir.FunctionDef) or g is d or count.get(g.name) != 1:
+            continue
+        inner = list(ir.walk(g.body))
+        if any(p.default is not None for p in g.params) or any(isinstance(n, ir.FunctionDef) for n in inner):
+            continue
+        sites = [args for args in calls.get(g.name, ()) if len(args) == len(g.params)]
+        rebound = {t.id for n in inner for x in _targets(n) for t in ir.target_names(x)}
+        sig = []
+        for i, p in enumerate(g.params):
+            t = NEVER
+            for args in sites:
+                t = join(t, ft.of(args[i]))
+            sig.append(_KIND.get(t) if p.name not in rebound else None)
+        if sites and any(sig):
+            out[id(g)] = tuple(sig)
+    return out
 
 
 # built-ins that only read a list passed as their one positional argument (or, zip, any)
@@ -221,12 +266,12 @@ class SpecialisingEmitter:
         that local loses its kind and the function is emitted again (kinds only ever shrink,
         so this ends); no ``_spec`` when the bound is reached."""
         try:
-            kinds, hoist = spec_kinds(self.fn, spec)
+            kinds, hoist, nested = spec_analysis(self.fn, spec)
         except RecursionError:                 # an expression nested too deep for infer
             return None
         kinds = {self.local(name): k for name, k in kinds.items()}
         for _ in range(_MAX_EMISSIONS):
-            lines = self.emit_pass("_spec", spec, kinds, hoist)
+            lines = self.emit_pass("_spec", spec, kinds, hoist, nested)
             unseen = {py for py, k in kinds.items() if any(site != k and not (site == EMPTY_LIST and type(k) is ListOf)
                                                            for site in self.sites.get(py, ()))}
             if hoist and len(self.sites.get(self.frame_py, ())) != 1:
@@ -236,11 +281,13 @@ class SpecialisingEmitter:
             kinds = {py: k for py, k in kinds.items() if py not in unseen}
         return None
 
-    def emit_pass(self, name: str, spec: Optional[tuple], kinds: dict, hoist: bool) -> list:
+    def emit_pass(self, name: str, spec: Optional[tuple], kinds: dict, hoist: bool, nested=None) -> list:
         """One emission of the top-level function as ``def name``; ``kinds``: locals known to
         hold a float ("f"), an int ("i"), a str ("s"), a tuple of such (a tuple of their kinds)
-        or a sealed list of such (:class:`ListOf`) whenever they are bound."""
+        or a sealed list of such (:class:`ListOf`) whenever they are bound; ``nested``: the
+        nested functions to emit specialised too (:func:`nested_signatures`)."""
         self.lines, self.ind, self.spec, self.sites = [], 0, spec, {}
+        self.nested_sigs, self.nested_spec, self.ret_kinds = nested or {}, {}, []
         self.floats = {py for py, k in kinds.items() if k == "f"}
         self.strs = {py for py, k in kinds.items() if k == "s"}
         self.ints = {py for py, k in kinds.items() if k == "i"}

@@ -6,6 +6,8 @@ comprehension or nested function is made is read without the unbound check.  Eac
 on the interpreter and the compiled path with the same outcome, limits included."""
 from __future__ import annotations
 
+import re
+
 import pytest
 
 import shapedsl
@@ -143,7 +145,7 @@ def test_free_names_bound_before_are_not_checked(late):
     src = spec_source(lib, "f")
     # g reads b (bound before the def: no check) and c (bound after: checked when read);
     # the comprehension reads b and c, both bound by then
-    assert src.count(" is _U: raise _unbound(") == 1
+    assert src.count(" is _U: raise _unbound(") == 2    # in g and in its copy for a float u
     out = both(lib, "f", 0.5, late, raw=True)
     assert out[0] == ("raise" if late else "ok")
 
@@ -177,3 +179,42 @@ def test_tuple_items_of_a_sealed_list_have_their_kinds():
         both(lib, "star", FRAME, limits=shapedsl.Limits(steps=steps))
     unbound = shapedsl.compile_library(TUPLES, filename="<t>")
     assert both(unbound, "star", FRAME)[0] == "raise"
+
+
+HELPERS = '''
+from typing import List
+
+def legs(CF: CoordFrame, n: int = 4, w: float = 0.1) -> List[Part]:
+    lo = CF.x_pos - CF.width / 2
+
+    def to_x(u):
+        return lo + u * (CF.width - w)
+
+    def label(k):
+        return k * 2
+
+    parts = []
+    for i in range(n):
+        x = to_x(i / n)
+        parts.append(make_part("leg", w, 0.1, w, x, CF.y_pos, CF.z_pos + label(i) * 0.0))
+    extra = to_x(float(n)) + label(w)
+    return parts + [make_part("end", w, 0.1, w, extra, CF.y_pos, CF.z_pos)]
+'''
+
+
+def test_nested_helpers_get_a_copy_for_their_callers_kinds():
+    # to_x is called with floats, label with an int and with a float: to_x's copy knows u is a
+    # float, and both calls take it (its result a float: x keeps its kind); label's parameter
+    # has no single kind, so label has no copy
+    lib = shapedsl.compile_library(HELPERS, filename="<t>")
+    fn = lib.state.globals["legs"]
+    sigs = compiled_spec.spec_analysis(fn, compiled_spec.spec_types(fn))[2]
+    assert sorted(sigs.values()) == [("f",)]
+    src = spec_source(lib, "legs")
+    assert len(re.findall(r"= _t\d+s\(rt, ", src)) == 2     # both calls of to_x call the copy
+    assert kinds_of(lib, "legs")["x"] == "f"
+    for n in (0, 1, 3):
+        both(lib, "legs", FRAME, n=n)
+    for steps in (3, 8, 9, 10, 25, 26):
+        both(lib, "legs", FRAME, limits=shapedsl.Limits(steps=steps))
+    both(lib, "legs", FRAME, limits=shapedsl.Limits(call_depth=1))
