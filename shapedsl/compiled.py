@@ -35,7 +35,7 @@ from shapedsl import ir
 from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
-from shapedsl.compiled_calls import CallEmitter, _constant
+from shapedsl.compiled_calls import CallEmitter, _constant, inlinable
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_ops import OperatorEmitter
 from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list
@@ -54,6 +54,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.lines: list[str] = []
         self.ind = 1
         self.n_tmp = 0
+        self.n_names = 0                     # locals named so far (_l<n>)
         self.consts: dict = {}
         self.names: dict[str, str] = {}
         self.bound: set[str] = set()
@@ -72,7 +73,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.comp_items: list = []           # the item kinds a list comprehension appends
         self.ret_kinds: list = []            # per function being generated: its returns' kinds
         self.nested_sigs: dict = {}          # nested functions to specialise (compiled_spec.nested_signatures)
-        self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds, return kind)
+        self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds,
+        #                                      return kind, the def when calls inline it: inline_nested)
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
         self.precharged = False              # emitting a segment whose steps are charged (stmts)
         # the specialised entry (see compile): per parameter of the top-level function, the
@@ -114,7 +116,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def local(self, name: str) -> str:
         py = self.names.get(name)
         if py is None:
-            py = self.names[name] = f"_l{len(self.names)}"
+            py = self.names[name] = f"_l{self.n_names}"
+            self.n_names += 1
         return py
 
     def raising(self, stmt: str, span) -> None:
@@ -352,7 +355,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         sig = self.nested_sigs.get(id(st))
         if sig is not None:          # the copy for callers whose arguments have these kinds
             special = f"{pyname}s"
-            self.nested_spec[st.name] = (special, sig, self.function(st, special, lib, kinds=sig))
+            ret = self.function(st, special, lib, kinds=sig)
+            self.nested_spec[st.name] = (special, sig, ret, st if not lib and inlinable(st) else None)
         self.site(self.local(st.name), None)
         self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
         self.bound.add(st.name)

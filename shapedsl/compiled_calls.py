@@ -77,6 +77,8 @@ class CallEmitter:
             if special is not None and len(vals) == len(special[1]) \
                     and all(k is None or self.kind(v) == k for v, k in zip(vals, special[1])):
                 # the name's one binding is that def: its copy for arguments of these kinds
+                if special[3] is not None and f.depth == 0:
+                    return self.inline_nested(special[3], vals)
                 self.emit(f"{t} = {special[0]}(rt{''.join(', ' + v for v in vals)})")
                 self.mark(t, special[2])
                 return t
@@ -87,6 +89,31 @@ class CallEmitter:
         args, kwargs = self.arguments(node)
         self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
         return t
+
+    def inline_nested(self, d: ir.FunctionDef, vals: list) -> str:
+        """A call of nested helper ``d`` (:func:`inlinable`), from the scope that defines it,
+        with argument values ``vals``: its body inline, as its copy runs it (the depth check,
+        the call's and the return statement's steps, the return's span, its expression with
+        the parameters bound to ``vals``); the value needs no call depth (it makes no calls)."""
+        ret = d.body[0]
+        self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
+                  f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
+        self.charge_step(2)        # the call and its return statement, with no span between
+        self.emit(f"rt.span = {self.k(ret.span)}")
+        saved = (self.bound, self.assigned, {p.name: self.names.get(p.name) for p in d.params})
+        self.outer.append(frozenset(self.bound))   # the helper's scope one up: this one, now
+        self.bound, self.assigned = {p.name for p in d.params}, set()
+        self.names.update({p.name: v for p, v in zip(d.params, vals)})
+        try:
+            return self.ex(ret.value)
+        finally:
+            self.outer.pop()
+            self.bound, self.assigned = saved[0], saved[1]
+            for name, py in saved[2].items():
+                if py is None:
+                    del self.names[name]
+                else:
+                    self.names[name] = py
 
     def arguments(self, node) -> tuple[str, str]:
         args = [self.ex(a) for a in node.args]
@@ -296,6 +323,19 @@ class CallEmitter:
             return t
         self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
         return t
+
+
+# what an inlined helper's returned expression may contain: nothing that calls, makes a scope
+# or needs the call depth
+_INLINE = (ir.Name, ir.Const, ir.BinOp, ir.UnaryOp, ir.Attribute, ir.IfExp, ir.Compare, ir.BoolOp)
+
+
+def inlinable(d: ir.FunctionDef) -> bool:
+    """Whether nested function ``d`` is only ``return <expression>`` of names, constants,
+    attributes and operators (no call, comprehension or subscript): its calls can be inlined."""
+    if len(d.body) != 1 or type(d.body[0]) is not ir.Return or d.body[0].value is None:
+        return False
+    return all(type(n) in _INLINE for n in ir.walk(d.body[0].value))
 
 
 def part_shim(fn: UserFunction):

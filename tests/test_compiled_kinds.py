@@ -63,7 +63,7 @@ def test_sealed_list_items_have_their_kind():
     assert "_check_int" not in src               # us[i] - lo, u + 1.0: floats, no int64 check
     for n in (0, 1, 3, 6):                       # n = 0: min() of an empty list, at its span
         both(lib, "arms", FRAME, n=n)
-    for steps in (5, 12, 30, 31, 32, 60):        # the same limit at the same statement
+    for steps in range(2, 80):                   # the same limit at the same statement
         both(lib, "arms", FRAME, limits=shapedsl.Limits(steps=steps))
     both(lib, "arms", FRAME, limits=shapedsl.Limits(memory_cells=12))
 
@@ -143,9 +143,10 @@ def f(a: float, late: bool):
 def test_free_names_bound_before_are_not_checked(late):
     lib = shapedsl.compile_library(FREE, filename="<t>")
     src = spec_source(lib, "f")
-    # g reads b (bound before the def: no check) and c (bound after: checked when read);
-    # the comprehension reads b and c, both bound by then
-    assert src.count(" is _U: raise _unbound(") == 2    # in g and in its copy for a float u
+    # g reads b (bound before the def: no check) and c (bound after: checked when read, in g
+    # and in its copy for a float u, and where the call under `if late` inlines it; not in the
+    # last call's, c is bound there); the comprehension reads b and c, both bound by then
+    assert src.count(" is _U: raise _unbound(") == 3
     out = both(lib, "f", 0.5, late, raw=True)
     assert out[0] == ("raise" if late else "ok")
 
@@ -188,14 +189,18 @@ def legs(CF: CoordFrame, n: int = 4, w: float = 0.1) -> List[Part]:
     lo = CF.x_pos - CF.width / 2
 
     def to_x(u):
-        return lo + u * (CF.width - w)
+        a = u * (CF.width - w)
+        return lo + a
+
+    def half(v):
+        return v / 2 if v > 0.0 else -v
 
     def label(k):
         return k * 2
 
     parts = []
     for i in range(n):
-        x = to_x(i / n)
+        x = half(to_x(i / n))
         parts.append(make_part("leg", w, 0.1, w, x, CF.y_pos, CF.z_pos + label(i) * 0.0))
     extra = to_x(float(n)) + label(w)
     return parts + [make_part("end", w, 0.1, w, extra, CF.y_pos, CF.z_pos)]
@@ -203,18 +208,21 @@ def legs(CF: CoordFrame, n: int = 4, w: float = 0.1) -> List[Part]:
 
 
 def test_nested_helpers_get_a_copy_for_their_callers_kinds():
-    # to_x is called with floats, label with an int and with a float: to_x's copy knows u is a
-    # float, and both calls take it (its result a float: x keeps its kind); label's parameter
-    # has no single kind, so label has no copy
+    # to_x and half are called with floats, label with an int and with a float: to_x's copy
+    # knows u is a float, and both calls take it (its result a float: x keeps its kind); half
+    # is one returned expression, inlined where it is called; label's parameter has no single
+    # kind, so label has no copy and its two calls call the closure
     lib = shapedsl.compile_library(HELPERS, filename="<t>")
     fn = lib.state.globals["legs"]
     sigs = compiled_spec.spec_analysis(fn, compiled_spec.spec_types(fn))[2]
-    assert sorted(sigs.values()) == [("f",)]
+    assert sorted(sigs.values()) == [("f",), ("f",)]
     src = spec_source(lib, "legs")
     assert len(re.findall(r"= _t\d+s\(rt, ", src)) == 2     # both calls of to_x call the copy
+    assert src.count(".entry(rt, ") == 2                       # label's; half's are inline
     assert kinds_of(lib, "legs")["x"] == "f"
     for n in (0, 1, 3):
         both(lib, "legs", FRAME, n=n)
-    for steps in (3, 8, 9, 10, 25, 26):
+    for steps in range(2, 60):                   # every statement the limit can stop at
         both(lib, "legs", FRAME, limits=shapedsl.Limits(steps=steps))
-    both(lib, "legs", FRAME, limits=shapedsl.Limits(call_depth=1))
+    for depth in (1, 2):
+        both(lib, "legs", FRAME, limits=shapedsl.Limits(call_depth=depth))
