@@ -2,6 +2,7 @@
 plain CPython ``exec`` of the same source, measured in the same process.
 
     python benchmarks/exec.py [--lib examples/chair/library.py ...] [--number 300] [--repeat 5]
+    python benchmarks/exec.py --lib examples/chair/library.py --dump pedestal_base
 
 For each library function, with its default parameters on one frame: CPython (the source
 exec'd in ``shapedsl.pyref.namespace()``, what a user would otherwise run), ``Library.call`` on
@@ -10,7 +11,9 @@ the compiled path (the default) and on the reference interpreter (``lib.engine =
 and per execution in a batch of 64 frames x 16 parameter sets; executors compiled before
 timing, so compiling is not counted).  Every path's parts are checked equal to CPython's
 before timing.  Times are process CPU time (best of ``--repeat``), so other load on the
-machine counts less.  Ends with the geometric mean of compiled / CPython.
+machine counts less.  Ends with the geometric mean of compiled / CPython.  ``--dump NAME``
+prints the Python source the compiled path generates for function NAME (its ``_spec`` and
+``_entry``; ``shapedsl.compiled_rt.compile_function``) instead, or why it has none.
 """
 from __future__ import annotations
 
@@ -90,14 +93,30 @@ def bench_library(path: Path, number: int, repeat: int, numba: bool) -> list[flo
     return ratios
 
 
+def dump(paths: list[str], name: str) -> None:
+    """The generated source of function ``name`` in each library of ``paths`` that has it."""
+    import shapedsl
+    from shapedsl.compiled_rt import compile_function
+    for path in paths:
+        lib = shapedsl.load_library(path)
+        if name in lib.functions:
+            entry, reason, src = compile_function(lib.state.globals[name], lib.limits)
+            print(f"# {path}: {name}" + ("" if entry is not None else f" (runs on the interpreter: {reason})"))
+            print(src)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--lib", nargs="*", default=sorted(str(p) for p in (ROOT / "examples").glob("*/library.py")))
     ap.add_argument("--number", type=int, default=300, help="calls per timing run")
     ap.add_argument("--repeat", type=int, default=5)
     ap.add_argument("--no-numba", action="store_true", help="skip the numba grid columns")
+    ap.add_argument("--dump", metavar="NAME", help="print the compiled path's generated source of NAME")
     args = ap.parse_args()
     sys.setrecursionlimit(10_000)
+    if args.dump:
+        dump(args.lib, args.dump)
+        return
     ratios = []
     for lib in args.lib:
         ratios += bench_library(Path(lib).resolve(), args.number, args.repeat, not args.no_numba)
