@@ -274,16 +274,17 @@ class CallEmitter:
             self.emit("_n = rt.parts + 1")
             self.emit("rt.parts = _n")
             self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            self.emit(f"{t} = {self.part_maker([vals[bound[k]] for k in FIELDS], name)}({fields}, {name}, rt.origin)")
+            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin{self.part_floats([vals[bound[k]] for k in FIELDS], name)})")
         else:
             self.emit(f"{t} = _new_frame({fields})")
         return t
 
-    def part_maker(self, fields: list, name: str) -> str:
-        """``_new_float_part`` where the fields are known floats and the name None or a str."""
+    def part_floats(self, fields: list, name: str) -> str:
+        """``_new_part``'s last argument: ``, True`` where the fields are known floats and the
+        name None or a str (the part may be marked valid), else nothing."""
         if all(self.kind(f) == "f" for f in fields) and (name == "None" or self.kind(name) == "s"):
-            return "_new_float_part"
-        return "_new_part"
+            return ", True"
+        return ""
 
     def call_user(self, target: UserFunction, node):
         """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
@@ -317,9 +318,9 @@ class CallEmitter:
             self.emit("_n = rt.parts + 1")
             self.emit("rt.parts = _n")
             self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            maker = self.part_maker([args[i] for i in fields], "None" if name is None else args[name])
-            self.emit(f"{t} = {maker}({', '.join(args[i] for i in fields)}, "
-                      f"{'None' if name is None else args[name]}, rt.origin)")
+            floats = self.part_floats([args[i] for i in fields], "None" if name is None else args[name])
+            self.emit(f"{t} = _new_part({', '.join(args[i] for i in fields)}, "
+                      f"{'None' if name is None else args[name]}, rt.origin{floats})")
             return t
         self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
         return t

@@ -34,28 +34,13 @@ _SET_NAME, _SET_ORIGIN, _SET_VALID = (Part.__dict__[k].__set__ for k in ("name",
 _INF = float("inf")
 
 
-def _new_part(w, h, d, x, y, z, name, origin, _new=_new, _Part=Part, _sw=_SET[0], _sh=_SET[1], _sd=_SET[2],
-              _sx=_SET[3], _sy=_SET[4], _sz=_SET[5], _sn=_SET_NAME, _so=_SET_ORIGIN, _sv=_SET_VALID) -> Part:
+def _new_part(w, h, d, x, y, z, name, origin, floats=False, _new=_new, _Part=Part, _sw=_SET[0], _sh=_SET[1],
+              _sd=_SET[2], _sx=_SET[3], _sy=_SET[4], _sz=_SET[5], _sn=_SET_NAME, _so=_SET_ORIGIN,
+              _sv=_SET_VALID, _INF=_INF) -> Part:
     """``Part(w, h, d, x, y, z, name=name, origin=origin)``, without the generic __init__ (the
-    slot setters bound as defaults: a part costs about a microsecond, most of it these calls)."""
-    p = _new(_Part)
-    _sw(p, w)
-    _sh(p, h)
-    _sd(p, d)
-    _sx(p, x)
-    _sy(p, y)
-    _sz(p, z)
-    _sn(p, name)
-    _so(p, origin)
-    _sv(p, None)
-    return p
-
-
-def _new_float_part(w, h, d, x, y, z, name, origin, _new=_new, _Part=Part, _sw=_SET[0], _sh=_SET[1],
-                    _sd=_SET[2], _sx=_SET[3], _sy=_SET[4], _sz=_SET[5], _sn=_SET_NAME, _so=_SET_ORIGIN,
-                    _sv=_SET_VALID, _INF=_INF) -> Part:
-    """:func:`_new_part` where the generated code knows the six fields are floats and the name
-    None or a str: the part is marked valid when its sizes are positive and all is finite, so
+    slot setters bound as defaults: a part costs about a microsecond, most of it these calls).
+    ``floats``: the generated code knows the six fields are floats and the name None or a str;
+    the part is then marked valid when its sizes are positive and all is finite, so
     ``plain_parts`` need not look at it again."""
     p = _new(_Part)
     _sw(p, w)
@@ -66,7 +51,7 @@ def _new_float_part(w, h, d, x, y, z, name, origin, _new=_new, _Part=Part, _sw=_
     _sz(p, z)
     _sn(p, name)
     _so(p, origin)
-    _sv(p, True if w > 0.0 and h > 0.0 and d > 0.0 and -_INF < w + h + d + x + y + z < _INF else None)
+    _sv(p, True if floats and w > 0.0 and h > 0.0 and d > 0.0 and -_INF < w + h + d + x + y + z < _INF else None)
     return p
 
 
@@ -112,7 +97,7 @@ _BASE = {
     "_check_size": check_size, "_type": type, "_len": len, "_iter": iter, "_slice": slice,
     "_format": format, "_sjoin": "".join, "_int": int, "_float": float, "_str": str, "_list": list,
     "_tuple": tuple, "_dict": dict, "_NUM": frozenset((int, float)), "_CONT": frozenset((list, tuple, dict)),
-    "_ALLOC": frozenset((list, tuple, dict, str)), "_INDEXABLE": frozenset((list, tuple, dict, str)), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part, "_new_float_part": _new_float_part,
+    "_ALLOC": frozenset((list, tuple, dict, str)), "_INDEXABLE": frozenset((list, tuple, dict, str)), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
     "_CLOSURE": _Closure, "_UNSEEDED": _UNSEEDED, "_hasattr": hasattr,
 }

@@ -164,7 +164,7 @@ def plain_parts(result, limit: int, _type=type, _Part=Part, _float=float, _str=s
     for p in result:
         if _type(p) is not _Part:
             return False
-        if p._valid is True:         # made by the compiled path and proved so (_new_float_part)
+        if p._valid is True:         # made by the compiled path and proved so (_new_part with floats=True)
             continue
         w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
         if not (_type(w) is _float and _type(h) is _float and _type(d) is _float and _type(x) is _float

@@ -87,9 +87,9 @@ def test_a_kind_the_emitter_cannot_carry_is_dropped_alone():
     assert "zs" not in kinds
     src = spec_source(lib, "g")
     assert "_hf_width" in src
-    assert "_new_float_part" not in src         # z: the one field not known to be a float
+    assert "rt.origin, True)" not in src        # z: the one field not known to be a float
     sealed = shapedsl.compile_library(LIST_ITEMS.replace("    seen = [zs]\n", ""), filename="<t>")
-    assert "_new_float_part" in spec_source(sealed, "g")
+    assert "rt.origin, True)" in spec_source(sealed, "g")
     frame = shapedsl.CoordFrame(1.0, 0.8, 0.9, 0.0, 0.1, 0.0)
     lib.engine = "interpreter"
     want = [p._state() for p in lib.call("g", frame)]
