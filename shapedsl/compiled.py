@@ -218,13 +218,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def stmts(self, body) -> None:
         i = 0
         while i < len(body):
-            j, total = i, 0
-            while j < len(body):
-                c = static_cost(body[j], self.static_global, self.scalar_node)
-                if c is None:
-                    break
-                total += c
-                j += 1
+            j, total = self.static_run(body, i)
             if j - i >= 2 and not self.precharged:
                 self.segment(body[i:j], total)
                 i = j
@@ -232,22 +226,53 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
                 self.stmt(body[i])
                 i += 1
 
-    def segment(self, run, total: int) -> None:
+    def segment(self, run, total: int, turn=None) -> None:
         """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
-        charge among them can reach a check, else one by one."""
+        charge among them can reach a check, else one by one.  ``turn``: a loop turn's step
+        comes first (in ``total``), then ``turn()`` binds its target, which cannot fail."""
         before = set(self.bound)
         self.emit(f"if rt.steps + {total} < rt.next_check:")
         with self.block():
             self.emit(f"rt.steps += {total}")
             self.precharged = True
+            if turn is not None:
+                turn()
             for st in run:
                 self.stmt(st)
             self.precharged = False
         self.bound = before
         self.emit("else:")
         with self.block():
+            if turn is not None:
+                self.charge_step()
+                turn()
             for st in run:
                 self.stmt(st)
+
+    def static_run(self, body, start: int = 0) -> tuple[int, int]:
+        """``(end, steps)``: the statements ``body[start:end]`` of static cost
+        (``shapedsl.compiled_cost``) and what they charge together."""
+        j, total = start, 0
+        while j < len(body):
+            c = static_cost(body[j], self.static_global, self.scalar_node)
+            if c is None:
+                break
+            total += c
+            j += 1
+        return j, total
+
+    def turn(self, target, item: str, body) -> None:
+        """One turn of a for-loop: its step, ``target`` bound to ``item``, the body.  When the
+        target is a name (binding it cannot fail) and the body starts with statements of static
+        cost, the turn's step joins their segment (see :meth:`segment`)."""
+        j, total = self.static_run(body) if type(target) is ir.Name and not self.precharged else (0, 0)
+        if j == 0:
+            self.charge_step()
+            self.assign(target, item)
+            self.stmts(body)
+            return
+        self.segment(body[:j], total + 1, lambda: self.assign(target, item))
+        self.stmts(body[j:])
 
     def stmt(self, st) -> None:
         self.charge_step()
@@ -305,9 +330,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
             self.emit(f"for {item} in {it}:")
             self.loops.append(None)
             with self.block():
-                self.charge_step()
-                self.assign(st.target, item)
-                self.stmts(st.body)
+                self.turn(st.target, item, st.body)
             self.loops.pop()
             self.bound = set(before)
             if st.orelse:
