@@ -32,6 +32,7 @@ from typing import Optional
 
 from shapedsl import builtins as B
 from shapedsl import ir
+from shapedsl import steps as STEPS
 from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
@@ -43,6 +44,15 @@ from shapedsl.compiled_cost import static_cost
 from shapedsl.values import FIELDS
 
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
+
+
+def _binds(target, kind) -> bool:
+    """Whether binding ``target`` to a value of ``kind`` cannot fail: a name, or a tuple target
+    whose every level unpacks a tuple of that many items (``kind`` a tuple of item kinds)."""
+    if type(target) is ir.Name:
+        return True
+    return type(target) is ir.TupleTarget and type(kind) is tuple and len(kind) == len(target.elts) \
+        and all(_binds(t, k) for t, k in zip(target.elts, kind))
 
 
 class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, ComprehensionEmitter):
@@ -254,18 +264,28 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         (``shapedsl.compiled_cost``) and what they charge together."""
         j, total = start, 0
         while j < len(body):
-            c = static_cost(body[j], self.static_global, self.scalar_node)
+            c = static_cost(body[j], self.static_global, self.scalar_node, self.inline_cost)
             if c is None:
                 break
             total += c
             j += 1
         return j, total
 
+    def inline_cost(self, node):
+        """``compiled_cost``'s lookup: the steps of call ``node`` when it is inlined (its call
+        and its return statement, and what the returned expression charges), else None."""
+        d = self.inlined(node)
+        if d is None:
+            return None
+        c = static_cost(d.body[0], self.static_global)
+        return None if c is None else STEPS.CALL + c
+
     def turn(self, target, item: str, body) -> None:
         """One turn of a for-loop: its step, ``target`` bound to ``item``, the body.  When the
-        target is a name (binding it cannot fail) and the body starts with statements of static
+        target is a name or unpacks a tuple of known shape (binding it cannot fail: ``_binds``)
+        and the body starts with statements of static
         cost, the turn's step joins their segment (see :meth:`segment`)."""
-        j, total = self.static_run(body) if type(target) is ir.Name and not self.precharged else (0, 0)
+        j, total = self.static_run(body) if _binds(target, self.kind(item)) and not self.precharged else (0, 0)
         if j == 0:
             self.charge_step()
             self.assign(target, item)

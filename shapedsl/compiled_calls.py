@@ -9,6 +9,7 @@ from __future__ import annotations
 
 from shapedsl import builtins as B
 from shapedsl import ir
+from shapedsl import steps as STEPS
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
 from shapedsl.compiled_spec import ListOf, is_shape
@@ -90,6 +91,28 @@ class CallEmitter:
         self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
         return t
 
+    def inlined(self, node):
+        """The nested helper's def that call ``node`` is inlined as (see :meth:`e_Call`), when
+        that is sure before its arguments are emitted (each a local name, a constant or a
+        hoisted frame field of the kind the helper's copy assumes), else None."""
+        f = node.func
+        special = self.nested_spec.get(f.id) if type(f) is ir.Name and f.scope is Scope.LOCAL else None
+        if special is None or special[3] is None or f.depth != 0 or node.keywords \
+                or len(node.args) != len(special[1]):
+            return None
+        for a, k in zip(node.args, special[1]):
+            if k is None:
+                continue
+            if type(a) is ir.Const:
+                have = {float: "f", int: "i", str: "s"}.get(type(a.value))
+            elif type(a) is ir.Name and a.scope is Scope.LOCAL and a.depth == 0:
+                have = self.kind(self.local(a.id))
+            else:
+                have = "f" if self.scalar_node(a) and type(a) is ir.Attribute else None
+            if have != k:
+                return None
+        return special[3]
+
     def inline_nested(self, d: ir.FunctionDef, vals: list) -> str:
         """A call of nested helper ``d`` (:func:`inlinable`), from the scope that defines it,
         with argument values ``vals``: its body inline, as its copy runs it (the depth check,
@@ -98,7 +121,7 @@ class CallEmitter:
         ret = d.body[0]
         self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
                   f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
-        self.charge_step(2)        # the call and its return statement, with no span between
+        self.charge_step(STEPS.CALL + STEPS.STATEMENT)   # the call and its return, no span between
         self.emit(f"rt.span = {self.k(ret.span)}")
         saved = (self.bound, self.assigned, {p.name: self.names.get(p.name) for p in d.params})
         self.outer.append(frozenset(self.bound))   # the helper's scope one up: this one, now

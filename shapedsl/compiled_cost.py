@@ -27,20 +27,21 @@ _SIMPLE_STMTS = (ir.Assign, ir.ExprStmt, ir.Pass, ir.Return)
 _LEAVES = (ir.Const, ir.Name)
 
 
-def static_cost(st, static_global, scalar=None) -> Optional[int]:
+def static_cost(st, static_global, scalar=None, inline=None) -> Optional[int]:
     """The steps statement ``st`` charges, when that is known statically (see the module doc);
-    ``static_global(node)`` is the compiler's lookup of a global that cannot change, and
+    ``static_global(node)`` is the compiler's lookup of a global that cannot change,
     ``scalar(node)`` (optional) whether a name or attribute is known to hold a number or a str,
-    which comparisons and f-strings never walk (so they charge nothing)."""
-    return _statement(st, _Cost(static_global, scalar))
+    which comparisons and f-strings never walk (so they charge nothing), and ``inline(call)``
+    (optional) the steps of a call of a local function the compiler inlines, or None."""
+    return _statement(st, _Cost(static_global, scalar, inline))
 
 
 class _Cost:
-    """The compiler's two lookups, as static_cost's walk passes them down."""
-    __slots__ = ("static_global", "scalar")
+    """The compiler's lookups, as static_cost's walk passes them down."""
+    __slots__ = ("static_global", "scalar", "inline")
 
-    def __init__(self, static_global, scalar):
-        self.static_global, self.scalar = static_global, scalar
+    def __init__(self, static_global, scalar, inline=None):
+        self.static_global, self.scalar, self.inline = static_global, scalar, inline
 
 
 def _statement(st, ctx) -> Optional[int]:
@@ -138,6 +139,9 @@ def _call(node, ctx, unconditional: bool) -> Optional[int]:
         return None
     if type(f) is not ir.Name:
         return None
+    if f.scope is Scope.LOCAL:         # a nested helper the compiler inlines (charges no more)
+        c = ctx.inline(node) if ctx.inline is not None and unconditional else None
+        return None if c is None else inner + c
     if f.scope is Scope.BUILTIN:
         if f.id in ("Part", "CoordFrame") or (f.id in _DIRECT and not node.keywords):
             return inner
