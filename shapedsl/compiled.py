@@ -137,8 +137,9 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("except _PYE as _e:")
         self.emit(f"    raise _pyerr(_e, {self.k(span)}) from None")
 
-    def cells(self, n: int) -> None:
-        """What ``rt.alloc`` charges for a new list or tuple of n - 1 items."""
+    def cells(self, n) -> None:
+        """What ``rt.alloc`` charges for a new list, tuple or dict of n - 1 items (``n`` a
+        number, or an expression of the generated code)."""
         mc = self.limits.memory_cells
         self.emit(f"rt.cells += {n}")
         self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "

@@ -47,7 +47,9 @@ class ComprehensionEmitter:
         t = self.tmp()
         self.emit(f"{t} = {fname}({it})")
         if node.kind is not ir.CompKind.GEN:
-            self.emit(f"rt.alloc(_check_size({t}, _L))")
+            # rt.alloc(check_size(t)), inline: the length limit, then the cells of a list or dict
+            self.emit(f"if _len({t}) > {self.limits.list_length}: _check_size({t}, _L)")
+            self.cells(f"_len({t}) + 1")
         if (node.kind is ir.CompKind.LIST or collect) and len(items) == 1 and is_shape(items[0]):
             self.lists[t] = ListOf(items[0])       # every item it appends has this kind
         return t
