@@ -32,7 +32,6 @@ from typing import Optional
 
 from shapedsl import builtins as B
 from shapedsl import ir
-from shapedsl import steps as STEPS
 from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
@@ -40,22 +39,13 @@ from shapedsl.compiled_calls import CallEmitter, _constant, inlinable
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_ops import OperatorEmitter
 from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list
-from shapedsl.compiled_cost import static_cost
+from shapedsl.compiled_cost import SegmentEmitter
 from shapedsl.values import FIELDS
 
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
 
 
-def _binds(target, kind) -> bool:
-    """Whether binding ``target`` to a value of ``kind`` cannot fail: a name, or a tuple target
-    whose every level unpacks a tuple of that many items (``kind`` a tuple of item kinds)."""
-    if type(target) is ir.Name:
-        return True
-    return type(target) is ir.TupleTarget and type(kind) is tuple and len(kind) == len(target.elts) \
-        and all(_binds(t, k) for t, k in zip(target.elts, kind))
-
-
-class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, ComprehensionEmitter):
+class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, CallEmitter, ComprehensionEmitter):
     """Generates the source of one top-level function; ``ns`` is its namespace."""
 
     def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
@@ -226,75 +216,6 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
-    def stmts(self, body) -> None:
-        i = 0
-        while i < len(body):
-            j, total = self.static_run(body, i)
-            if j - i >= 2 and not self.precharged:
-                self.segment(body[i:j], total)
-                i = j
-            else:
-                self.stmt(body[i])
-                i += 1
-
-    def segment(self, run, total: int, turn=None) -> None:
-        """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
-        charge among them can reach a check, else one by one.  ``turn``: a loop turn's step
-        comes first (in ``total``), then ``turn()`` binds its target, which cannot fail."""
-        before = set(self.bound)
-        self.emit(f"if rt.steps + {total} < rt.next_check:")
-        with self.block():
-            self.emit(f"rt.steps += {total}")
-            self.precharged = True
-            if turn is not None:
-                turn()
-            for st in run:
-                self.stmt(st)
-            self.precharged = False
-        self.bound = before
-        self.emit("else:")
-        with self.block():
-            if turn is not None:
-                self.charge_step()
-                turn()
-            for st in run:
-                self.stmt(st)
-
-    def static_run(self, body, start: int = 0) -> tuple[int, int]:
-        """``(end, steps)``: the statements ``body[start:end]`` of static cost
-        (``shapedsl.compiled_cost``) and what they charge together."""
-        j, total = start, 0
-        while j < len(body):
-            c = static_cost(body[j], self.static_global, self.scalar_node, self.inline_cost)
-            if c is None:
-                break
-            total += c
-            j += 1
-        return j, total
-
-    def inline_cost(self, node):
-        """``compiled_cost``'s lookup: the steps of call ``node`` when it is inlined (its call
-        and its return statement, and what the returned expression charges), else None."""
-        d = self.inlined(node)
-        if d is None:
-            return None
-        c = static_cost(d.body[0], self.static_global)
-        return None if c is None else STEPS.CALL + c
-
-    def turn(self, target, item: str, body) -> None:
-        """One turn of a for-loop: its step, ``target`` bound to ``item``, the body.  When the
-        target is a name or unpacks a tuple of known shape (binding it cannot fail: ``_binds``)
-        and the body starts with statements of static
-        cost, the turn's step joins their segment (see :meth:`segment`)."""
-        j, total = self.static_run(body) if _binds(target, self.kind(item)) and not self.precharged else (0, 0)
-        if j == 0:
-            self.charge_step()
-            self.assign(target, item)
-            self.stmts(body)
-            return
-        self.segment(body[:j], total + 1, lambda: self.assign(target, item))
-        self.stmts(body[j:])
-
     def stmt(self, st) -> None:
         self.charge_step()
         self.emit(f"rt.span = {self.k(st.span)}")

@@ -10,7 +10,8 @@ total still stays below the next check (``rt.next_check``, never past ``Limits.s
 charge in it can fire, so it adds the total once and runs without per-statement charges;
 otherwise it runs the statement-by-statement version.  A statement that raises ends the run, so
 charging its successors early is never observed.  :func:`static_cost` decides which statements
-qualify and what they cost.
+qualify and what they cost; :class:`SegmentEmitter` (the compiler's mixin) emits the segments,
+a for-loop turn's own step included when binding its target cannot fail.
 """
 from __future__ import annotations
 
@@ -152,3 +153,86 @@ def _call(node, ctx, unconditional: bool) -> Optional[int]:
             return None
         return inner + STEPS.CALL + STEPS.STATEMENT     # the inlined helper's call and return
     return None
+
+
+def _binds(target, kind) -> bool:
+    """Whether binding ``target`` to a value of ``kind`` cannot fail: a name, or a tuple target
+    whose every level unpacks a tuple of that many items (``kind`` a tuple of item kinds)."""
+    if type(target) is ir.Name:
+        return True
+    return type(target) is ir.TupleTarget and type(kind) is tuple and len(kind) == len(target.elts) \
+        and all(_binds(t, k) for t, k in zip(target.elts, kind))
+
+
+class SegmentEmitter:
+    """How :class:`shapedsl.compiled.FunctionCompiler` emits statement lists: runs of statements
+    of static cost as segments charged at once (a mixin)."""
+
+    def stmts(self, body) -> None:
+        i = 0
+        while i < len(body):
+            j, total = self.static_run(body, i)
+            if j - i >= 2 and not self.precharged:
+                self.segment(body[i:j], total)
+                i = j
+            else:
+                self.stmt(body[i])
+                i += 1
+
+    def segment(self, run, total: int, turn=None) -> None:
+        """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
+        charge among them can reach a check, else one by one.  ``turn``: a loop turn's step
+        comes first (in ``total``), then ``turn()`` binds its target, which cannot fail."""
+        before = set(self.bound)
+        self.emit(f"if rt.steps + {total} < rt.next_check:")
+        with self.block():
+            self.emit(f"rt.steps += {total}")
+            self.precharged = True
+            if turn is not None:
+                turn()
+            for st in run:
+                self.stmt(st)
+            self.precharged = False
+        self.bound = before
+        self.emit("else:")
+        with self.block():
+            if turn is not None:
+                self.charge_step()
+                turn()
+            for st in run:
+                self.stmt(st)
+
+    def static_run(self, body, start: int = 0) -> tuple[int, int]:
+        """``(end, steps)``: the statements ``body[start:end]`` of static cost
+        (``shapedsl.compiled_cost``) and what they charge together."""
+        j, total = start, 0
+        while j < len(body):
+            c = static_cost(body[j], self.static_global, self.scalar_node, self.inline_cost)
+            if c is None:
+                break
+            total += c
+            j += 1
+        return j, total
+
+    def inline_cost(self, node):
+        """``compiled_cost``'s lookup: the steps of call ``node`` when it is inlined (its call
+        and its return statement, and what the returned expression charges), else None."""
+        d = self.inlined(node)
+        if d is None:
+            return None
+        c = static_cost(d.body[0], self.static_global)
+        return None if c is None else STEPS.CALL + c
+
+    def turn(self, target, item: str, body) -> None:
+        """One turn of a for-loop: its step, ``target`` bound to ``item``, the body.  When the
+        target is a name or unpacks a tuple of known shape (binding it cannot fail: ``_binds``)
+        and the body starts with statements of static
+        cost, the turn's step joins their segment (see :meth:`segment`)."""
+        j, total = self.static_run(body) if _binds(target, self.kind(item)) and not self.precharged else (0, 0)
+        if j == 0:
+            self.charge_step()
+            self.assign(target, item)
+            self.stmts(body)
+            return
+        self.segment(body[:j], total + 1, lambda: self.assign(target, item))
+        self.stmts(body[j:])
