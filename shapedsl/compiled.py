@@ -38,7 +38,7 @@ from shapedsl.limits import Limits
 from shapedsl.compiled_calls import CallEmitter, _constant, inlinable
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_ops import OperatorEmitter
-from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list
+from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list, direct_helpers
 from shapedsl.compiled_cost import SegmentEmitter
 from shapedsl.values import FIELDS
 
@@ -73,6 +73,7 @@ class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, Cal
         self.comp_items: list = []           # the item kinds a list comprehension appends
         self.ret_kinds: list = []            # per function being generated: its returns' kinds
         self.nested_sigs: dict = {}          # nested functions to specialise (compiled_spec.nested_signatures)
+        self.direct = direct_helpers(fn.defn)  # nested functions called directly (no closure value)
         self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds,
         #                                      return kind, the def when calls inline it: inline_nested)
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
@@ -314,7 +315,7 @@ class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, Cal
     def s_FunctionDef(self, st):
         """A nested def: its defaults now, then a UserFunction whose entry is a Python closure."""
         defaults = [self.ex(p.default) for p in st.params if p.default is not None]
-        pyname = self.tmp()
+        pyname = self.direct.get(st.name) or self.tmp()
         lib = UserFunction(st, None, None, ()).is_library
         self.function(st, pyname, lib)
         sig = self.nested_sigs.get(id(st))
@@ -323,7 +324,10 @@ class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, Cal
             ret = self.function(st, special, lib, kinds=sig)
             self.nested_spec[st.name] = (special, sig, ret, st if not lib and inlinable(st) else None)
         self.site(self.local(st.name), None)
-        self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
+        if st.name in self.direct:       # only calls read it (direct_helpers): no UserFunction needed
+            self.emit(f"{self.local(st.name)} = {pyname}")
+        else:
+            self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
         self.bound.add(st.name)
         self.assigned.add(st.name)
 

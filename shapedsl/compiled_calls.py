@@ -83,6 +83,10 @@ class CallEmitter:
                 self.emit(f"{t} = {special[0]}(rt{''.join(', ' + v for v in vals)})")
                 self.mark(t, special[2])
                 return t
+            if type(f) is ir.Name and f.scope is Scope.LOCAL and f.id in self.direct:
+                # its local holds the generated function itself, called with all its parameters
+                self.emit(f"{t} = {self.direct[f.id]}(rt{''.join(', ' + v for v in vals)})")
+                return t
             self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
                       f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
             self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")

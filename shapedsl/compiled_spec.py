@@ -138,18 +138,7 @@ def nested_signatures(d: ir.FunctionDef, ft) -> dict:
     calls that def's function), without defaults, defining no function itself, rebinding no
     parameter, called somewhere with all its arguments by position; a call site takes the
     specialised copy only where the emitted arguments have these kinds."""
-    nodes = list(ir.walk(d))
-    count: dict[str, int] = {}
-    for n in nodes:
-        names = [t.id for x in _targets(n) for t in ir.target_names(x)]
-        if isinstance(n, ir.FunctionDef):
-            names += [p.name for p in n.params] + ([n.name] if n is not d else [])
-        for name in names:
-            count[name] = count.get(name, 0) + 1
-    calls: dict[str, list] = {}
-    for n in nodes:
-        if type(n) is ir.Call and type(n.func) is ir.Name and n.func.scope is Scope.LOCAL and not n.keywords:
-            calls.setdefault(n.func.id, []).append(n.args)
+    nodes, count, calls = _helper_uses(d)
     out = {}
     for g in nodes:
         if not isinstance(g, ir.FunctionDef) or g is d or count.get(g.name) != 1:
@@ -209,6 +198,46 @@ def rebound_nested(d: ir.FunctionDef) -> set:
     for node in ir.walk(d.body):
         if isinstance(node, ir.FunctionDef):
             out.update((node.name, *(p.name for p in node.params), *node.locals))
+    return out
+
+
+def _helper_uses(d: ir.FunctionDef) -> tuple[list, dict, dict]:
+    """``(nodes, count, calls)`` of top-level ``d``: its IR nodes, how many bindings each local
+    name has (targets, parameters, nested defs), and per name the argument tuples of its calls
+    by position only (no keywords), in the function and everything nested in it."""
+    nodes = list(ir.walk(d))
+    count: dict[str, int] = {}
+    for n in nodes:
+        names = [t.id for x in _targets(n) for t in ir.target_names(x)]
+        if isinstance(n, ir.FunctionDef):
+            names += [p.name for p in n.params] + ([n.name] if n is not d else [])
+        for name in names:
+            count[name] = count.get(name, 0) + 1
+    calls: dict[str, list] = {}
+    for n in nodes:
+        if type(n) is ir.Call and type(n.func) is ir.Name and n.func.scope is Scope.LOCAL and not n.keywords:
+            calls.setdefault(n.func.id, []).append(n.args)
+    return nodes, count, calls
+
+
+def direct_helpers(d: ir.FunctionDef) -> dict:
+    """The nested functions of top-level ``d`` whose value nothing but a call ever sees (the
+    name of each -> the name of its generated Python function): bound by their def alone, without defaults, and every
+    read of the name calls it with all its parameters by position.  Their local can hold the
+    generated Python function itself, and every call call it, without a UserFunction closure."""
+    nodes, count, _ = _helper_uses(d)
+    called = {id(n.func) for n in nodes if type(n) is ir.Call and type(n.func) is ir.Name and not n.keywords}
+    arity = {g.name: len(g.params) for g in nodes if isinstance(g, ir.FunctionDef) and g is not d}
+    seen = {n.id for n in nodes if type(n) is ir.Name and n.scope is Scope.LOCAL and id(n) not in called}
+    calls_ok = {}
+    for n in nodes:
+        if type(n) is ir.Call and id(n.func) in called and n.func.scope is Scope.LOCAL and n.func.id in arity:
+            calls_ok[n.func.id] = calls_ok.get(n.func.id, True) and len(n.args) == arity[n.func.id]
+    out = {}
+    for g in nodes:
+        if isinstance(g, ir.FunctionDef) and g is not d and count.get(g.name) == 1 and g.name not in seen \
+                and calls_ok.get(g.name, True) and all(p.default is None for p in g.params):
+            out[g.name] = f"_d{len(out)}"
     return out
 
 

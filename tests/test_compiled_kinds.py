@@ -198,27 +198,34 @@ def legs(CF: CoordFrame, n: int = 4, w: float = 0.1) -> List[Part]:
     def label(k):
         return k * 2
 
+    def scale(k):
+        return k * 3
+
     parts = []
     for i in range(n):
         x = half(to_x(i / n))
         parts.append(make_part("leg", w, 0.1, w, x, CF.y_pos, CF.z_pos + label(i) * 0.0))
-    extra = to_x(float(n)) + label(w)
+    extra = to_x(float(n)) + label(w) + scale(n) * 0.0 + scale(w) * 0.0
+    ranked = sorted([w, 0.5], key=label)
     return parts + [make_part("end", w, 0.1, w, extra, CF.y_pos, CF.z_pos)]
 '''
 
 
 def test_nested_helpers_get_a_copy_for_their_callers_kinds():
-    # to_x and half are called with floats, label with an int and with a float: to_x's copy
-    # knows u is a float, and both calls take it (its result a float: x keeps its kind); half
-    # is one returned expression, inlined where it is called; label's parameter has no single
-    # kind, so label has no copy and its two calls call the closure
+    # to_x and half are called with floats, label and scale with an int and with a float:
+    # to_x's copy knows u is a float, and both calls take it (its result a float: x keeps its
+    # kind); half is one returned expression, inlined where it is called; label and scale have
+    # no copy: scale is only ever called, so its local holds the generated function and its
+    # calls call that; label is also a sort key, so it is a closure its calls go through
     lib = shapedsl.compile_library(HELPERS, filename="<t>")
     fn = lib.state.globals["legs"]
     sigs = compiled_spec.spec_analysis(fn, compiled_spec.spec_types(fn))[2]
     assert sorted(sigs.values()) == [("f",), ("f",)]
     src = spec_source(lib, "legs")
-    assert len(re.findall(r"= _t\d+s\(rt, ", src)) == 2     # both calls of to_x call the copy
+    assert len(re.findall(r"= _d\d+s\(rt, ", src)) == 2     # both calls of to_x call the copy
+    assert len(re.findall(r"= _d\d+\(rt, ", src)) == 2      # scale's calls
     assert src.count(".entry(rt, ") == 2                       # label's; half's are inline
+    assert src.count("_closure(") == 1                         # label's
     assert kinds_of(lib, "legs")["x"] == "f"
     for n in (0, 1, 3):
         both(lib, "legs", FRAME, n=n)
@@ -226,3 +233,27 @@ def test_nested_helpers_get_a_copy_for_their_callers_kinds():
         both(lib, "legs", FRAME, limits=shapedsl.Limits(steps=steps))
     for depth in (1, 2):
         both(lib, "legs", FRAME, limits=shapedsl.Limits(call_depth=depth))
+
+
+LATE = '''
+def f(a: float, early: bool):
+    def h(x):
+        return g(x) + 1.0
+    if early:
+        r = h(a)
+    def g(y):
+        return y * 2.0
+    return h(a) + g(-a)
+'''
+
+
+@pytest.mark.parametrize("early", [False, True])
+def test_helpers_called_directly_keep_their_unbound_semantics(early):
+    # h and g are only ever called: their locals hold the generated functions; h calls g
+    # before g's def runs when early (the free-variable NameError, as the interpreter raises)
+    lib = shapedsl.compile_library(LATE, filename="<t>")
+    assert "_closure(" not in spec_source(lib, "f")
+    out = both(lib, "f", 0.5, early, raw=True)
+    assert out[0] == ("raise" if early else "ok")
+    for depth in (1, 2, 3, 4):
+        both(lib, "f", 0.5, False, raw=True, limits=shapedsl.Limits(call_depth=depth))
