@@ -35,17 +35,17 @@ from shapedsl import ir
 from shapedsl.interp import UserFunction
 from shapedsl.ir import Scope
 from shapedsl.limits import Limits
-from shapedsl.compiled_calls import CallEmitter, _constant
+from shapedsl.compiled_calls import CallEmitter, _constant, inlinable
 from shapedsl.compiled_comp import ComprehensionEmitter
 from shapedsl.compiled_ops import OperatorEmitter
-from shapedsl.compiled_spec import SpecialisingEmitter, Unsupported
-from shapedsl.compiled_cost import static_cost
+from shapedsl.compiled_spec import ListOf, SpecialisingEmitter, Unsupported, common_list, direct_helpers
+from shapedsl.compiled_cost import SegmentEmitter
 from shapedsl.values import FIELDS
 
 _FRAME_ATTRS = frozenset(FIELDS + ("dimensions", "position"))
 
 
-class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, ComprehensionEmitter):
+class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, CallEmitter, ComprehensionEmitter):
     """Generates the source of one top-level function; ``ns`` is its namespace."""
 
     def __init__(self, fn: UserFunction, limits: Limits, ns: dict, callee):
@@ -54,9 +54,11 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.lines: list[str] = []
         self.ind = 1
         self.n_tmp = 0
+        self.n_names = 0                     # locals named so far (_l<n>)
         self.consts: dict = {}
         self.names: dict[str, str] = {}
         self.bound: set[str] = set()
+        self.outer: list = []                # per enclosing scope: its names bound when this one was made
         self.loops: list = []            # per enclosing loop: the flag a `break` sets, or None
         self.assigned: set[str] = set()      # names the function being generated assigns
         self.rets: list = []                 # (name, is_library) of the functions being generated
@@ -65,7 +67,15 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.strs: set[str] = set()          # ... a str
         self.ints: set[str] = set()          # ... an int (never a bool)
         self.ranges: set[str] = set()        # ... a range (its items are ints)
-        self.seqs: dict[str, tuple] = {}     # fresh list or tuple displays: the kind of each item
+        self.seqs: dict[str, tuple] = {}     # tuples (displays, tuple locals): the kind of each item
+        self.iters: dict[str, object] = {}   # enumerate objects: the kind of their items
+        self.lists: dict[str, object] = {}   # lists whose items have one kind (compiled_spec.ListOf)
+        self.comp_items: list = []           # the item kinds a list comprehension appends
+        self.ret_kinds: list = []            # per function being generated: its returns' kinds
+        self.nested_sigs: dict = {}          # nested functions to specialise (compiled_spec.nested_signatures)
+        self.direct = direct_helpers(fn.defn)  # nested functions called directly (no closure value)
+        self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds,
+        #                                      return kind, the def when calls inline it: inline_nested)
         self.lo, self.hi = -(1 << (limits.int_bits - 1)), 1 << (limits.int_bits - 1)
         self.precharged = False              # emitting a segment whose steps are charged (stmts)
         # the specialised entry (see compile): per parameter of the top-level function, the
@@ -107,7 +117,8 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def local(self, name: str) -> str:
         py = self.names.get(name)
         if py is None:
-            py = self.names[name] = f"_l{len(self.names)}"
+            py = self.names[name] = f"_l{self.n_names}"
+            self.n_names += 1
         return py
 
     def raising(self, stmt: str, span) -> None:
@@ -117,8 +128,9 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("except _PYE as _e:")
         self.emit(f"    raise _pyerr(_e, {self.k(span)}) from None")
 
-    def cells(self, n: int) -> None:
-        """What ``rt.alloc`` charges for a new list or tuple of n - 1 items."""
+    def cells(self, n) -> None:
+        """What ``rt.alloc`` charges for a new list, tuple or dict of n - 1 items (``n`` a
+        number, or an expression of the generated code)."""
         mc = self.limits.memory_cells
         self.emit(f"rt.cells += {n}")
         self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
@@ -132,13 +144,21 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("if _n >= rt.next_check: rt._check_budget()")
 
     # ------------------------------------------------------------ the function
-    def function(self, d: ir.FunctionDef, pyname: str, lib: bool, top: bool = False) -> None:
-        """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding."""
+    def function(self, d: ir.FunctionDef, pyname: str, lib: bool, top: bool = False, kinds=None):
+        """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding;
+        ``kinds``: per parameter of a nested function, the kind its specialised copy assumes
+        (callers pass only such values: ``compiled_spec.nested_signatures``).  Returns the kind
+        every return of the function gives, or None."""
         saved = (self.bound, self.loops, self.assigned)
         params = [self.local(p.name) for p in d.params]
         for i, py in enumerate(params):
             t = self.spec[i] if top and self.spec is not None else None
             self.site(py, {float: "f", int: "i", str: "s"}.get(t))
+        assumed = [(py, k) for py, k in zip(params, kinds or ()) if k is not None]
+        for py, k in assumed:
+            self.mark(py, k)
+        if not top:        # a name bound where the def runs stays bound (no del): no check
+            self.outer.append(frozenset(self.bound))
         self.bound, self.loops, self.assigned = {p.name for p in d.params}, [], set()
         self.emit(f"def {pyname}(rt{''.join(', ' + p for p in params)}):")
         self.ind += 1
@@ -158,9 +178,15 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit("try:")
         self.ind += 1
         self.rets.append((d.name, lib))
+        self.ret_kinds.append([])
         self.stmts(d.body)
         self.ret("None")
         self.rets.pop()
+        returned = self.ret_kinds.pop()
+        if d.body and type(d.body[-1]) is ir.Return:
+            returned.pop()                     # the fall-through `return None` never runs
+        for py, k in assumed:
+            (self.floats if k == "f" else self.ints if k == "i" else self.strs).discard(py)
         self.ind -= 1
         self.emit("finally:")
         self.emit("    rt.depth -= 1")
@@ -172,10 +198,16 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         if top and self.frame_py is not None:      # a CoordFrame of floats (the dispatch checked)
             self.lines[mark:mark] = [f"{indent}_hf_{f} = {self.frame_py}.{f}" for f in FIELDS if f in self.hoisted]
         self.ind -= 1
+        if not top:
+            self.outer.pop()
         self.bound, self.loops, self.assigned = saved
+        if returned and returned.count(returned[0]) == len(returned) and returned[0] in ("f", "i", "s"):
+            return returned[0]
+        return None
 
     def ret(self, value: str) -> None:
         name, lib = self.rets[-1]
+        self.ret_kinds[-1].append(self.kind(value))
         if lib:
             # the value once (it may call functions), and the trace keeps its own copy of a
             # returned list, so a caller's in-place ``+=`` cannot change the recorded parts
@@ -185,40 +217,6 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         self.emit(f"return {value}")
 
     # ------------------------------------------------------------ statements
-    def stmts(self, body) -> None:
-        i = 0
-        while i < len(body):
-            j, total = i, 0
-            while j < len(body):
-                c = static_cost(body[j], self.static_global, self.scalar_node)
-                if c is None:
-                    break
-                total += c
-                j += 1
-            if j - i >= 2 and not self.precharged:
-                self.segment(body[i:j], total)
-                i = j
-            else:
-                self.stmt(body[i])
-                i += 1
-
-    def segment(self, run, total: int) -> None:
-        """Statements of static cost (``shapedsl.compiled_cost``): charged at once when no
-        charge among them can reach a check, else one by one."""
-        before = set(self.bound)
-        self.emit(f"if rt.steps + {total} < rt.next_check:")
-        with self.block():
-            self.emit(f"rt.steps += {total}")
-            self.precharged = True
-            for st in run:
-                self.stmt(st)
-            self.precharged = False
-        self.bound = before
-        self.emit("else:")
-        with self.block():
-            for st in run:
-                self.stmt(st)
-
     def stmt(self, st) -> None:
         self.charge_step()
         self.emit(f"rt.span = {self.k(st.span)}")
@@ -275,9 +273,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
             self.emit(f"for {item} in {it}:")
             self.loops.append(None)
             with self.block():
-                self.charge_step()
-                self.assign(st.target, item)
-                self.stmts(st.body)
+                self.turn(st.target, item, st.body)
             self.loops.pop()
             self.bound = set(before)
             if st.orelse:
@@ -319,10 +315,19 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def s_FunctionDef(self, st):
         """A nested def: its defaults now, then a UserFunction whose entry is a Python closure."""
         defaults = [self.ex(p.default) for p in st.params if p.default is not None]
-        pyname = self.tmp()
-        self.function(st, pyname, UserFunction(st, None, None, ()).is_library)
+        pyname = self.direct.get(st.name) or self.tmp()
+        lib = UserFunction(st, None, None, ()).is_library
+        self.function(st, pyname, lib)
+        sig = self.nested_sigs.get(id(st))
+        if sig is not None:          # the copy for callers whose arguments have these kinds
+            special = f"{pyname}s"
+            ret = self.function(st, special, lib, kinds=sig)
+            self.nested_spec[st.name] = (special, sig, ret, st if not lib and inlinable(st) else None)
         self.site(self.local(st.name), None)
-        self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
+        if st.name in self.direct:       # only calls read it (direct_helpers): no UserFunction needed
+            self.emit(f"{self.local(st.name)} = {pyname}")
+        else:
+            self.emit(f"{self.local(st.name)} = _closure({self.k(st)}, _MS, ({''.join(d + ', ' for d in defaults)}), {pyname})")
         self.bound.add(st.name)
         self.assigned.add(st.name)
 
@@ -401,7 +406,11 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
             py = self.local(node.id)
             if node.depth == 0:
                 self.assigned.add(node.id)     # a local of this scope, even if never assigned
-            if node.depth > 0 or node.id not in self.bound:
+            if node.depth > 0:
+                bound = len(self.outer) >= node.depth and node.id in self.outer[-node.depth]
+            else:
+                bound = node.id in self.bound
+            if not bound:
                 self.emit(f"if {py} is _U: raise _unbound({self.k(node.id)}, {node.depth}, {self.k(node.span)})")
             return py
         if node.scope is Scope.BUILTIN:
@@ -465,6 +474,16 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
     def e_Subscript(self, node):
         v, i = self.ex(node.value), self.ex(node.index)
         t = self.tmp()
+        shape, index = self.kind(v), self.known.get(i)
+        if type(shape) is ListOf and shape.item is not None and self.kind(i) == "i":
+            self.raising(f"{t} = {v}[{i}]", node.span)     # a list, indexed by an int: an item
+            self.mark(t, shape.item)
+            return t
+        if type(shape) is tuple and type(index) is int:      # a tuple, a constant index
+            self.raising(f"{t} = {v}[{i}]", node.span)
+            if -len(shape) <= index < len(shape):
+                self.mark(t, shape[index])
+            return t
         # a dict hashes its key in C: a container key goes through rt.subscript (key_check);
         # an index known to be a number or a str is neither a slice nor a container
         if self.kind(i) in ("i", "f", "s"):
@@ -487,7 +506,7 @@ class FunctionCompiler(SpecialisingEmitter, OperatorEmitter, CallEmitter, Compre
         t = self.tmp()
         self.emit(f"{t} = [{', '.join(elts)}]")
         self.cells(len(elts) + 1)
-        self.seqs[t] = tuple(self.kind(e) for e in elts)
+        self.lists[t] = common_list([self.kind(e) for e in elts])
         return t
 
     def e_TupleExpr(self, node):

@@ -9,8 +9,10 @@ from __future__ import annotations
 
 from shapedsl import builtins as B
 from shapedsl import ir
+from shapedsl import steps as STEPS
 from shapedsl.interp import UserFunction, _Raised, bind_args
 from shapedsl.ir import Scope
+from shapedsl.compiled_spec import ListOf, is_shape
 from shapedsl.state import is_frozen
 from shapedsl.values import FIELDS, CoordFrame
 
@@ -68,10 +70,23 @@ class CallEmitter:
             return self.call_builtin(target, node)
         if isinstance(target, UserFunction) and target.env is None:
             return self.call_user(target, node)
+        special = self.nested_spec.get(f.id) if type(f) is ir.Name and f.scope is Scope.LOCAL else None
         fv = self.ex(f)
         t = self.tmp()
         if not node.keywords:      # a nested function called with all its parameters: its entry
             vals = [self.ex(a) for a in node.args]
+            if special is not None and len(vals) == len(special[1]) \
+                    and all(k is None or self.kind(v) == k for v, k in zip(vals, special[1])):
+                # the name's one binding is that def: its copy for arguments of these kinds
+                if special[3] is not None and f.depth == 0:
+                    return self.inline_nested(special[3], vals)
+                self.emit(f"{t} = {special[0]}(rt{''.join(', ' + v for v in vals)})")
+                self.mark(t, special[2])
+                return t
+            if type(f) is ir.Name and f.scope is Scope.LOCAL and f.id in self.direct:
+                # its local holds the generated function itself, called with all its parameters
+                self.emit(f"{t} = {self.direct[f.id]}(rt{''.join(', ' + v for v in vals)})")
+                return t
             self.emit(f"if _type({fv}) is _CLOSURE and {fv}.arity == {len(vals)}: "
                       f"{t} = {fv}.entry(rt{''.join(', ' + v for v in vals)})")
             self.emit(f"else: {t} = rt.call_value({fv}, [{', '.join(vals)}], {{}}, {self.k(node.span)})")
@@ -79,6 +94,53 @@ class CallEmitter:
         args, kwargs = self.arguments(node)
         self.emit(f"{t} = rt.call_value({fv}, {args}, {kwargs}, {self.k(node.span)})")
         return t
+
+    def inlined(self, node):
+        """The nested helper's def that call ``node`` is inlined as (see :meth:`e_Call`), when
+        that is sure before its arguments are emitted (each a local name, a constant or a
+        hoisted frame field of the kind the helper's copy assumes), else None."""
+        f = node.func
+        special = self.nested_spec.get(f.id) if type(f) is ir.Name and f.scope is Scope.LOCAL else None
+        if special is None or special[3] is None or f.depth != 0 or node.keywords \
+                or len(node.args) != len(special[1]):
+            return None
+        for a, k in zip(node.args, special[1]):
+            if k is None:
+                continue
+            if type(a) is ir.Const:
+                have = {float: "f", int: "i", str: "s"}.get(type(a.value))
+            elif type(a) is ir.Name and a.scope is Scope.LOCAL and a.depth == 0:
+                have = self.kind(self.local(a.id))
+            else:
+                have = "f" if self.scalar_node(a) and type(a) is ir.Attribute else None
+            if have != k:
+                return None
+        return special[3]
+
+    def inline_nested(self, d: ir.FunctionDef, vals: list) -> str:
+        """A call of nested helper ``d`` (:func:`inlinable`), from the scope that defines it,
+        with argument values ``vals``: its body inline, as its copy runs it (the depth check,
+        the call's and the return statement's steps, the return's span, its expression with
+        the parameters bound to ``vals``); the value needs no call depth (it makes no calls)."""
+        ret = d.body[0]
+        self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
+                  f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
+        self.charge_step(STEPS.CALL + STEPS.STATEMENT)   # the call and its return, no span between
+        self.emit(f"rt.span = {self.k(ret.span)}")
+        saved = (self.bound, self.assigned, {p.name: self.names.get(p.name) for p in d.params})
+        self.outer.append(frozenset(self.bound))   # the helper's scope one up: this one, now
+        self.bound, self.assigned = {p.name for p in d.params}, set()
+        self.names.update({p.name: v for p, v in zip(d.params, vals)})
+        try:
+            return self.ex(ret.value)
+        finally:
+            self.outer.pop()
+            self.bound, self.assigned = saved[0], saved[1]
+            for name, py in saved[2].items():
+                if py is None:
+                    del self.names[name]
+                else:
+                    self.names[name] = py
 
     def arguments(self, node) -> tuple[str, str]:
         args = [self.ex(a) for a in node.args]
@@ -100,6 +162,8 @@ class CallEmitter:
         sp = self.k(node.span)
         if is_append:
             a = self.ex(node.args[0])
+            if recv in self.lists and type(f.value) is ir.Name:    # a sealed local list: a binding
+                self.site(recv, ListOf(self.kind(a)) if is_shape(self.kind(a)) else None)
             self.emit(f"if {m} is _APPEND and _len({recv}) < {self.limits.list_length}:")
             self.emit(f"    {recv}.append({a})")
             self.emit("    rt.cells += 1")
@@ -127,6 +191,8 @@ class CallEmitter:
                 self.emit(f"if _type({t}) is _int and not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
             if fn.name == "range":
                 self.ranges.add(t)
+            elif fn.name == "enumerate" and self.item_kind(args[0]) is not None:
+                self.iters[t] = ("i", self.item_kind(args[0]))     # (index, item) tuples
             elif fn.name in ("len", "int") or (fn.name == "round" and len(args) == 1):
                 self.ints.add(t)
             return t
@@ -135,9 +201,16 @@ class CallEmitter:
         if fn.name in ("min", "max") and len(node.args) == 1 and not node.keywords \
                 and type(node.args[0]) is ir.Comprehension and node.args[0].kind is ir.CompKind.GEN:
             items = self.e_Comprehension(node.args[0], collect=True)    # what _minmax's list() makes
-            self.emit(f"for _v in {items}:")
-            self.emit("    if _type(_v) in _CONT: rt.deep_check(_v)")
-            self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({items})", node.span)
+            return self.minmax_list(fn, items, node, t)
+        if fn.name in ("min", "max") and len(node.args) == 1 and not node.keywords:
+            items = self.ex(node.args[0])
+            listof = self.kind(items)
+            if type(listof) is ListOf and listof.item in ("f", "i"):
+                self.emit(f"_n = rt.steps + _len({items})")     # iterate's charge for a list
+                self.emit("rt.steps = _n")
+                self.emit("if _n >= rt.next_check: rt._check_budget()")
+                return self.minmax_list(fn, items, node, t)
+            self.raising(f"{t} = {self.k(fn)}.impl(rt, [{items}], {{}})", node.span)
             self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
             return t
         if fn.name in ("min", "max") and len(node.args) >= 2 and not node.keywords:
@@ -155,6 +228,22 @@ class CallEmitter:
         args, kwargs = self.arguments(node)
         self.raising(f"{t} = {self.k(fn)}.impl(rt, {args}, {kwargs})", node.span)
         self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
+        return t
+
+    def minmax_list(self, fn: B.Builtin, items: str, node, t: str) -> str:
+        """``min(items)`` / ``max(items)`` of a list whose items ``_minmax`` has charged: the
+        deep check of each item (none needed for a list of numbers or strs), CPython's own
+        min or max, the allocation check of its result."""
+        listof = self.kind(items)
+        known = listof.item if type(listof) is ListOf else None
+        if known is None:
+            self.emit(f"for _v in {items}:")
+            self.emit("    if _type(_v) in _CONT: rt.deep_check(_v)")
+        self.raising(f"{t} = {self.k(min if fn.name == 'min' else max)}({items})", node.span)
+        if known in ("f", "i"):
+            self.mark(t, known)
+        else:
+            self.emit(f"if _type({t}) in _ALLOC: rt.alloc({t})")
         return t
 
     def call_random(self, fn: B.Builtin, node, t: str) -> str:
@@ -180,10 +269,10 @@ class CallEmitter:
                 self.emit(f"if not {self.lo} <= {t} < {self.hi}: _check_int({t}, _L)")
                 self.ints.add(t)
         if method == "choice":
-            shape = self.kind(args[0])    # a display: the chosen item has their common kind
-            if type(shape) is tuple and shape and shape.count(shape[0]) == len(shape) and shape[0] in ("f", "s"):
-                self.mark(t, shape[0])
-                if shape[0] == "s":          # what rt.alloc charges for a str
+            common = self.item_kind(args[0])    # a display: the chosen item has their common kind
+            if common in ("f", "s"):
+                self.mark(t, common)
+                if common == "s":            # what rt.alloc charges for a str
                     mc = self.limits.memory_cells
                     self.emit(f"rt.cells += (_len({t}) >> 3) + 1")
                     self.emit(f"if rt.cells > {mc}: raise _LE('memory_cells', "
@@ -212,16 +301,17 @@ class CallEmitter:
             self.emit("_n = rt.parts + 1")
             self.emit("rt.parts = _n")
             self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            self.emit(f"{t} = {self.part_maker([vals[bound[k]] for k in FIELDS], name)}({fields}, {name}, rt.origin)")
+            self.emit(f"{t} = _new_part({fields}, {name}, rt.origin{self.part_floats([vals[bound[k]] for k in FIELDS], name)})")
         else:
             self.emit(f"{t} = _new_frame({fields})")
         return t
 
-    def part_maker(self, fields: list, name: str) -> str:
-        """``_new_float_part`` where the fields are known floats and the name None or a str."""
+    def part_floats(self, fields: list, name: str) -> str:
+        """``_new_part``'s last argument: ``, True`` where the fields are known floats and the
+        name None or a str (the part may be marked valid), else nothing."""
         if all(self.kind(f) == "f" for f in fields) and (name == "None" or self.kind(name) == "s"):
-            return "_new_float_part"
-        return "_new_part"
+            return ", True"
+        return ""
 
     def call_user(self, target: UserFunction, node):
         """A call of a top-level function, bound here with the interpreter's own ``bind_args``."""
@@ -255,12 +345,25 @@ class CallEmitter:
             self.emit("_n = rt.parts + 1")
             self.emit("rt.parts = _n")
             self.emit(f"if _n > {self.limits.parts}: raise _LE('parts', {self.k(f'more than {self.limits.parts} parts')})")
-            maker = self.part_maker([args[i] for i in fields], "None" if name is None else args[name])
-            self.emit(f"{t} = {maker}({', '.join(args[i] for i in fields)}, "
-                      f"{'None' if name is None else args[name]}, rt.origin)")
+            floats = self.part_floats([args[i] for i in fields], "None" if name is None else args[name])
+            self.emit(f"{t} = _new_part({', '.join(args[i] for i in fields)}, "
+                      f"{'None' if name is None else args[name]}, rt.origin{floats})")
             return t
         self.emit(f"{t} = {self.callee(target)}(rt{''.join(', ' + a for a in args)})")
         return t
+
+
+# what an inlined helper's returned expression may contain: nothing that calls, makes a scope
+# or needs the call depth
+_INLINE = (ir.Name, ir.Const, ir.BinOp, ir.UnaryOp, ir.Attribute, ir.IfExp, ir.Compare, ir.BoolOp)
+
+
+def inlinable(d: ir.FunctionDef) -> bool:
+    """Whether nested function ``d`` is only ``return <expression>`` of names, constants,
+    attributes and operators (no call, comprehension or subscript): its calls can be inlined."""
+    if len(d.body) != 1 or type(d.body[0]) is not ir.Return or d.body[0].value is None:
+        return False
+    return all(type(n) in _INLINE for n in ir.walk(d.body[0].value))
 
 
 def part_shim(fn: UserFunction):

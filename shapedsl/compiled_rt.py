@@ -8,6 +8,7 @@ interpreter otherwise, per function, so the two paths mix freely within one run.
 """
 from __future__ import annotations
 
+import warnings
 from typing import Callable, Optional
 
 from shapedsl import builtins as B
@@ -33,34 +34,36 @@ _SET_NAME, _SET_ORIGIN, _SET_VALID = (Part.__dict__[k].__set__ for k in ("name",
 _INF = float("inf")
 
 
-def _new_part(w, h, d, x, y, z, name, origin) -> Part:
-    """``Part(w, h, d, x, y, z, name=name, origin=origin)``, without the generic __init__."""
-    p = _new(Part)
-    sw, sh, sd, sx, sy, sz = _SET
-    sw(p, w), sh(p, h), sd(p, d), sx(p, x), sy(p, y), sz(p, z)
-    _SET_NAME(p, name)
-    _SET_ORIGIN(p, origin)
-    _SET_VALID(p, None)
-    return p
-
-
-def _new_float_part(w, h, d, x, y, z, name, origin) -> Part:
-    """:func:`_new_part` where the generated code knows the six fields are floats and the name
-    None or a str: the part is marked valid when its sizes are positive and all is finite, so
+def _new_part(w, h, d, x, y, z, name, origin, floats=False, _new=_new, _Part=Part, _sw=_SET[0], _sh=_SET[1],
+              _sd=_SET[2], _sx=_SET[3], _sy=_SET[4], _sz=_SET[5], _sn=_SET_NAME, _so=_SET_ORIGIN,
+              _sv=_SET_VALID, _INF=_INF) -> Part:
+    """``Part(w, h, d, x, y, z, name=name, origin=origin)``, without the generic __init__ (the
+    slot setters bound as defaults: a part costs about a microsecond, most of it these calls).
+    ``floats``: the generated code knows the six fields are floats and the name None or a str;
+    the part is then marked valid when its sizes are positive and all is finite, so
     ``plain_parts`` need not look at it again."""
-    p = _new(Part)
-    sw, sh, sd, sx, sy, sz = _SET
-    sw(p, w), sh(p, h), sd(p, d), sx(p, x), sy(p, y), sz(p, z)
-    _SET_NAME(p, name)
-    _SET_ORIGIN(p, origin)
-    _SET_VALID(p, True if w > 0.0 and h > 0.0 and d > 0.0 and -_INF < w + h + d + x + y + z < _INF else None)
+    p = _new(_Part)
+    _sw(p, w)
+    _sh(p, h)
+    _sd(p, d)
+    _sx(p, x)
+    _sy(p, y)
+    _sz(p, z)
+    _sn(p, name)
+    _so(p, origin)
+    _sv(p, True if floats and w > 0.0 and h > 0.0 and d > 0.0 and -_INF < w + h + d + x + y + z < _INF else None)
     return p
 
 
-def _new_frame(w, h, d, x, y, z) -> CoordFrame:
-    f = _new(CoordFrame)
-    sw, sh, sd, sx, sy, sz = _SET
-    sw(f, w), sh(f, h), sd(f, d), sx(f, x), sy(f, y), sz(f, z)
+def _new_frame(w, h, d, x, y, z, _new=_new, _CF=CoordFrame, _sw=_SET[0], _sh=_SET[1], _sd=_SET[2],
+               _sx=_SET[3], _sy=_SET[4], _sz=_SET[5]) -> CoordFrame:
+    f = _new(_CF)
+    _sw(f, w)
+    _sh(f, h)
+    _sd(f, d)
+    _sx(f, x)
+    _sy(f, y)
+    _sz(f, z)
     return f
 
 
@@ -94,7 +97,7 @@ _BASE = {
     "_check_size": check_size, "_type": type, "_len": len, "_iter": iter, "_slice": slice,
     "_format": format, "_sjoin": "".join, "_int": int, "_float": float, "_str": str, "_list": list,
     "_tuple": tuple, "_dict": dict, "_NUM": frozenset((int, float)), "_CONT": frozenset((list, tuple, dict)),
-    "_ALLOC": frozenset((list, tuple, dict, str)), "_INDEXABLE": frozenset((list, tuple, dict, str)), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part, "_new_float_part": _new_float_part,
+    "_ALLOC": frozenset((list, tuple, dict, str)), "_INDEXABLE": frozenset((list, tuple, dict, str)), "_CF": CoordFrame, "_PART": Part, "_new_part": _new_part,
     "_new_frame": _new_frame, "_method": _method, "_closure": _closure, "_APPEND": B.METHODS[list]["append"],
     "_CLOSURE": _Closure, "_UNSEEDED": _UNSEEDED, "_hasattr": hasattr,
 }
@@ -146,7 +149,10 @@ def compile_function(fn: UserFunction, limits: Limits) -> tuple[Optional[Callabl
     except RecursionError:
         return None, "expression nested too deep for the generator", ""
     try:
-        exec(compile(src, f"<shapedsl compiled {fn.name}>", "exec"), ns)   # source generated from IR only
+        with warnings.catch_warnings():     # `None[1]` after a NameError that always raises first
+            warnings.simplefilter("ignore", SyntaxWarning)
+            code = compile(src, f"<shapedsl compiled {fn.name}>", "exec")
+        exec(code, ns)                      # source generated from IR only
     except (SyntaxError, RecursionError, MemoryError, ValueError) as exc:
         return None, f"generated code does not compile: {type(exc).__name__}: {exc}", src
     entry = ns["_entry"]
