@@ -26,10 +26,9 @@ import numpy as np
 from shapedsl.backends.numba_codegen import Module, Unsupported
 from shapedsl.backends.numba_exec import _HEADER, cached_path, load_generated
 from shapedsl.backends.numba_random import HEADER as RANDOM_HEADER
-from shapedsl.compiled_rt import _INF, _SET, _SET_NAME, _SET_ORIGIN, _SET_VALID, _new, _new_frame
+from shapedsl.compiled_rt import _new_frame, _new_part
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.sampling import Call, SampledProgram, _made
-from shapedsl.values import Part
 
 _ENTRY = """
 
@@ -147,7 +146,6 @@ class SamplerExecutor:
         object per serial number in the run."""
         out = []
         strings, origins = self.strings, self.origins
-        new, sw, sh, sd, sx, sy, sz, s_name, s_origin, s_valid = _new, *_SET, _SET_NAME, _SET_ORIGIN, _SET_VALID
         for j in range(j, j + 10 * n, 10):
             w, h, d, x, y, z, origin, name, mask, serial = f[j:j + 10]
             p = made.get(serial)
@@ -160,14 +158,11 @@ class SamplerExecutor:
                                 raise _Undecided()
                             fields[b] = int(fields[b])
                     w, h, d, x, y, z = fields
-                p = made[serial] = new(Part)
-                sw(p, w), sh(p, h), sd(p, d), sx(p, x), sy(p, y), sz(p, z)
-                s_name(p, None if name == -1.0 else strings[int(name)] if name >= 0 else self._fsname(-2 - int(name)))
-                s_origin(p, None if origin < 0 else origins[int(origin)])
-                # as the compiled path marks its float parts (compiled_rt._new_float_part); the
-                # result passed parts_ok, a call's parts need not have
-                s_valid(p, True if not mask and w > 0.0 and h > 0.0 and d > 0.0 and
-                        -_INF < w + h + d + x + y + z < _INF else None)
+                name = None if name == -1.0 else strings[int(name)] if name >= 0 else self._fsname(-2 - int(name))
+                # marked valid as the compiled path marks its float parts (a result passed
+                # parts_ok; a call's parts need not have)
+                p = made[serial] = _new_part(w, h, d, x, y, z, name, None if origin < 0 else origins[int(origin)],
+                                             not mask)
             out.append(p)
         return tuple(out)
 
