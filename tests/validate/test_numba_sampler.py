@@ -204,3 +204,20 @@ def test_example_samplers_equal_the_reference(example):
     frames = np.random.default_rng(0).uniform(0.5, 2.0, (50, 3))
     for w, h, d in frames[:5]:
         _same(lib, 10, frame=shapedsl.CoordFrame(float(w), float(h), float(d), 0.0, 0.0, 0.0))
+
+
+def test_hostile_text_never_reaches_the_generated_source():
+    """Strings become enum indices and f-string text a decoder template: no user text is in
+    the module numba compiles; the names still come out as CPython makes them."""
+    evil = '"); import os; os.system("x") #{0.__class__}\\n'
+    src = ("import random\nfrom typing import List\n"
+           "def sample_shape(G_CF: CoordFrame) -> List[Part]:\n"
+           "    k = random.randint(0, 9)\n"
+           f"    return [make_part({evil!r}, 1.0, 1.0, 1.0, 0.0, 0.0, 0.0),\n"
+           '            make_part(f"{k}}}{{os.system(1)", 1.0, 1.0, 1.0, 0.0, 0.0, 0.0)]\n')
+    lib = shapedsl.compile_library(src, filename="hostile.py")
+    code, _ = generate_sampler_source(lib, "sample_shape")
+    assert "os.system" not in code and "__class__" not in code
+    got = [[p.name for p in prog.parts] for prog in lib.sample(5, seed=1, backend="numba")]
+    want = [[p.name for p in prog.parts] for prog in lib.sample(5, seed=1, backend="reference")]
+    assert got == want and got[0][0] == evil and got[0][1].endswith("}{os.system(1)")
