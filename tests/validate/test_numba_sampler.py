@@ -4,9 +4,9 @@ its Python type; parts: fields with their Python types, name, origin; the result
 Part objects with the calls that returned them), the same seeds skipped, the same reasons.
 
 One module (a sampler using every translated random function, f-string names, int fields,
-defaults, keyword order, nested library calls) is compiled once; the chair example's sampler
-too.  ``SHAPEDSL_FULL_DIFFERENTIAL=1`` also runs every example's sampler (a cold compile is
-~35 CPU-s each)."""
+defaults, keyword order, nested library calls) is compiled once, and a corpus chair sampler.
+``SHAPEDSL_FULL_DIFFERENTIAL=1`` also runs every example's sampler (a cold compile is ~20-35
+CPU-s each)."""
 import os
 import random
 
@@ -190,8 +190,9 @@ def sample_shape(G_CF: CoordFrame) -> List[Part]:
     assert run.backend == "reference" and reason in run.reason
 
 
-EXAMPLES = ["chair"] + (["table", "storage", "chair/llm-only", "storage/llm-only", "../tests/corpus/45_chair_sampler.py",
-                          "../tests/corpus/46_table_sampler.py"]
+# by default a small LLM-style chair sampler of the corpus (a cold compile of an example's is ~20 s)
+EXAMPLES = ["../tests/corpus/45_chair_sampler.py"] + (["chair", "table", "storage", "chair/llm-only", "storage/llm-only",
+                                                       "../tests/corpus/46_table_sampler.py"]
                         if os.environ.get("SHAPEDSL_FULL_DIFFERENTIAL") else [])
 
 
