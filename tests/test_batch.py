@@ -66,3 +66,29 @@ def test_batch_on_numba_and_arguments():
         lib.batch("sample_shape", frames)                 # a sampler, not a library function
     with pytest.raises(shapedsl.ShapeDSLError):
         lib.batch("no_such_function", frames)
+
+
+# found by the security suite's numba path: what the grid backends must decline or pass through
+def _one_fn(body: str, params: str = "") -> shapedsl.Library:
+    return shapedsl.compile_library(f"from typing import List\n\ndef f(CF: CoordFrame{params}) -> List[Part]:\n{body}",
+                                    filename="edge.py")
+
+
+def test_parameters_named_like_call_arguments():
+    lib = _one_fn("    return [Part(CF.width * name, 1.0, seed, 0.0, 0.0, 0.0)]\n", ", name: float = 0.5, seed: float = 2.0")
+    want = lib.call("f", shapedsl.CoordFrame(1.0, 1.0, 1.0, 0.0, 0.0, 0.0), 0.25, 3.0)
+    for backend in ("reference", "numba"):
+        b = lib.batch("f", [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0]], [{"name": 0.25, "seed": 3.0}], backend=backend)
+        assert b.ok[0] and b.execution(0).tolist() == [[p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos]
+                                                       for p in want]
+
+
+@pytest.mark.parametrize("body,reason", [
+    ("    x = " + " + ".join(["CF.width"] * 900) + "\n    return [Part(x, 1.0, 1.0, 0.0, 0.0, 0.0)]\n", "too deeply"),
+    ("    x = 0.0\n" + "".join(f"    for i in range(2):\n        x += {k}.0\n" for k in range(300)) +
+     "    return [Part(x, 1.0, 1.0, 0.0, 0.0, 0.0)]\n", "too large"),
+])
+def test_numba_declines_what_it_cannot_translate_or_compile_quickly(body, reason):
+    lib = _one_fn(body)
+    b = lib.batch("f", [[1.0, 1.0, 1.0, 0.0, 0.0, 0.0]], [{}], backend="numba")
+    assert b.ok[0] and b.backend == "reference" and reason in b.reason

@@ -30,6 +30,7 @@ __all__ = ["Module", "FunctionGen", "Unsupported"]
 
 
 _NOT_CONST = object()
+MAX_LINES = 800          # generated lines per function (the largest example proposal: ~200)
 
 
 def const_value(node):
@@ -256,6 +257,10 @@ class FunctionGen(ExprGen):
     def generate(self) -> tuple[str, str]:
         self.declare()
         self._pass()
+        if len(self.lines) > MAX_LINES:
+            # numba's compile time grows faster than the code: past this, longer than running
+            # the function on the reference path for any grid validation makes
+            raise Unsupported(f"{self.defn.name} is too large to compile quickly ({len(self.lines)} lines generated)")
         self.emit("check_steps(st)")
         if self.ret == "N":
             self.emit("return None")

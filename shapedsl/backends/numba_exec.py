@@ -237,7 +237,10 @@ def compile_batch(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAU
     info = lib.functions[name]
     if limits.int_bits != 64:
         raise Unsupported(f"int_bits={limits.int_bits}: the generated code checks int64 overflow only")
-    src, enum = generate_source(lib, name, kinds, limits, strings, sink)
+    try:
+        src, enum = generate_source(lib, name, kinds, limits, strings, sink)
+    except RecursionError:        # an expression nested deeper than the generator's recursion
+        raise Unsupported(f"{name} nests expressions too deeply to translate") from None
     if not cached_path(src).exists() and worth is not None and not worth():
         raise NotWorthCompiling("the interpreter is faster than compiling this workload")
     module, path = load_generated(src)

@@ -258,7 +258,10 @@ def _cached(src: str) -> bool:
 
 def compile_sampler(lib, sampler: str = "sample_shape", limits: Limits = DEFAULT_LIMITS) -> SamplerExecutor:
     """Generate, cache, import and compile the sampler module (raises Unsupported)."""
-    src, mod = generate_sampler_source(lib, sampler, limits)
+    try:
+        src, mod = generate_sampler_source(lib, sampler, limits)
+    except RecursionError:
+        raise Unsupported(f"{sampler} nests expressions too deeply to translate") from None
     return _load(lib, sampler, limits, src, mod)
 
 
@@ -315,7 +318,10 @@ def sampler_for(lib, sampler: str, frame, n: int, force: bool = False):
     outcome = memo.get(key)
     if outcome is None:
         try:
-            src, mod = generate_sampler_source(lib, sampler, limits)
+            try:
+                src, mod = generate_sampler_source(lib, sampler, limits)
+            except RecursionError:
+                raise Unsupported("it nests expressions too deeply to translate") from None
             if not force and not cost.sampler_worth_compiling(n, cached=_cached(src)):
                 return None, too_few
             outcome = memo[key] = _load(lib, sampler, limits, src, mod)

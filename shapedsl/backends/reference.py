@@ -29,9 +29,18 @@ def _frame(frame) -> CoordFrame:
     return CoordFrame(*(float(v) for v in frame))
 
 
+# Library.call's own arguments: a library parameter of one of these names is passed by position
+_CALL_KEYWORDS = frozenset(("name", "cf", "seed", "limits"))
+
+
 def _execute(lib, name: str, cf: CoordFrame, paramset: dict, limits: Limits) -> tuple[bool, list]:
     try:
-        parts = lib.call(name, cf, limits=limits, **paramset)
+        if _CALL_KEYWORDS.isdisjoint(paramset):
+            parts = lib.call(name, cf, limits=limits, **paramset)
+        else:
+            params = lib.functions[name].signature.shape_params
+            parts = lib.call(name, cf, *(paramset[p.name] if p.name in paramset else p.default for p in params),
+                             limits=limits)
     except ShapeDSLError:
         return False, []
     return True, [_ROW(p) for p in parts]

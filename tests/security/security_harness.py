@@ -65,6 +65,8 @@ class ExecPath:
     derive: Optional[Callable] = None   # (case, expectation) -> this path's expectation
     worker: bool = False            # calls go to the worker process (started before the clock)
     engine: str = "compiled"        # Library.engine in-process: the compiled path or the interpreter
+    jit: bool = False               # a library function also runs jitted first (see _jitted)
+    slack_s: float = 0.0            # more time than TIME_LIMIT_S (a cold numba compile's)
 
 
 # A module-level class is outside the subset everywhere: with allow_python the whole file then
@@ -92,8 +94,9 @@ EXECUTION_PATHS: tuple[ExecPath, ...] = (
     ExecPath("isolate", limits=(("isolate", True),), worker=True),               # the worker process
     ExecPath("python", compile_kw=(("allow_python", True),), source_suffix=FORCE_PYTHON_TIER,
              limits_over=(("timeout_s", 1.0),), derive=_python_expectation, worker=True),   # RestrictedPython tier
-    # a further backend is one more line here, e.g.
-    # ExecPath("compiled", compile_kw=(("backend", "numba"),)),
+    # in-process, and each library-function call first as a one-execution grid on the numba
+    # backend (Library.batch), which must give the reference path's answer
+    ExecPath("numba", jit=True, slack_s=25.0),
 )
 PATH_NAMES = frozenset(p.name for p in EXECUTION_PATHS)
 
@@ -107,7 +110,7 @@ def uses_worker(case: "Case", path: ExecPath) -> bool:
 
 
 def kill_after(case: "Case", path: ExecPath) -> float:
-    return KILL_AFTER_S + (WORKER_START_S if uses_worker(case, path) else 0.0)
+    return KILL_AFTER_S + path.slack_s + (WORKER_START_S if uses_worker(case, path) else 0.0)
 
 
 def path_expectation(case: "Case", path: ExecPath) -> tuple:
@@ -143,7 +146,7 @@ def _in_worker_slice(case: "Case") -> bool:
 def case_paths(case: "Case") -> list[ExecPath]:
     return [p for p in EXECUTION_PATHS if (case.paths is None or p.name in case.paths)
             and (not _ONLY_PATHS or p.name in _ONLY_PATHS)
-            and (FULL_RUN or not p.worker or case.paths is not None or _in_worker_slice(case))]
+            and (FULL_RUN or not (p.worker or p.jit) or case.paths is not None or _in_worker_slice(case))]
 
 
 # ----------------------------------------------------------------------------- canaries
@@ -426,12 +429,45 @@ def diff_snapshots(before: dict, after: dict) -> list[str]:
     return out
 
 
-def _call_once(lib, case: Case, frame, args):
+def _warm_jit() -> None:
+    """A one-part function through the numba backend (compiled once, then from numba's cache)."""
+    lib = compile_library("from typing import List\n\ndef f(CF: CoordFrame) -> List[Part]:\n"
+                          "    return [Part(CF.width, 1.0, 1.0, 0.0, 0.0, 0.0)]\n", filename="<warm>")
+    lib.batch("f", [DEFAULT_FRAME], [{}], backend="numba")
+
+
+class JitMismatch(Exception):
+    """The jitted run's answer is not the reference path's (a crash outcome: the case fails)."""
+
+
+def _jitted(lib, case: Case, frame, args):
+    """``(ok, rows)`` of the call as a one-execution grid on the numba backend, run before the
+    reference path sees the call; None where it does not apply (not a library function, no
+    frame, a value the grid API cannot take)."""
+    info = lib.functions.get(case.call)
+    if info is None or info.kind != "library" or frame is None or case.raw:
+        return None
+    try:
+        b = lib.batch(case.call, [frame.as_tuple()], [args], backend="numba")
+    except ShapeDSLError:
+        return None               # refused by the grid API (a bad frame or parameter): lib.call decides
+    return bool(b.ok[0]), [tuple(float(v) for v in row) for row in b.execution(0)]
+
+
+def _call_once(lib, case: Case, frame, args, path: ExecPath = None):
     if case.raw:
         pos = (frame,) if frame is not None else ()
         value = lib.call_raw(case.call, *pos, seed=case.seed, **args)
         return materialise(value, [2_000_000])
-    parts = lib.call(case.call, frame, seed=case.seed, **args)
+    jit = _jitted(lib, case, frame, args) if path is not None and path.jit else None
+    try:
+        parts = lib.call(case.call, frame, seed=case.seed, **args)
+    except ShapeDSLError:
+        if jit is not None and jit[0]:
+            raise JitMismatch("the jitted run returned parts where the reference path raised") from None
+        raise
+    if jit is not None and jit != (True, [tuple(float(getattr(p, k)) for k in PART_FIELDS) for p in parts]):
+        raise JitMismatch(f"the jitted run gave {jit!r:.300} where the reference path gave parts")
     return [part_key(p) for p in parts]
 
 
@@ -454,6 +490,8 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
     if uses_worker(case, path):   # the worker's start-up (imports, parser tables) is not the case's time
         from shapedsl.sandbox import client
         client.worker_for(Limits(**fields)).ensure_started()
+    if path.jit:                  # numba's start-up (imports, its threads) is not the case's doing
+        _warm_jit()
     py_out, py_err = io.StringIO(), io.StringIO()
     gc.collect()     # garbage inherited from the parent (a Popen's pipes) is not the case's doing
     before = host_snapshot(canary_file)
@@ -468,7 +506,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
             results = []
             for i in range(max(1, case.repeat)):
                 phase = f"call {i + 1}"
-                results.append(_call_once(lib, case, frame, args))
+                results.append(_call_once(lib, case, frame, args, path))
             outcome: tuple = ("ok", results)
         except _Unbounded as exc:
             outcome = ("crash", "_Unbounded", str(exc), "")
@@ -477,6 +515,11 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
     elapsed = time.perf_counter() - t0
     peak_mb = max(0, _status("VmHWM") - rss0) / 1024
     after = host_snapshot(canary_file)
+    if path.jit:
+        # compiling a case's module loads more of numba and llvmlite and may start their
+        # threads: the backend's own machinery (no user text reaches the generated code)
+        for key in ("sys.modules", "threads"):
+            after[key] = before[key]
     if fields.get("isolate") or kw.get("allow_python"):
         # the worker process is the mechanism itself: its pipes, the child process and the
         # client module are expected; everything else must still be untouched
@@ -642,8 +685,9 @@ def check_case(case: Case, fin: Finished, workdir: Path, path: ExecPath = EXECUT
     problems: list[str] = []
     expect = path_expectation(case, path)
     own = expect is case.expect or path.name in case.path_expect   # the case's own words
+    limit = TIME_LIMIT_S + path.slack_s
     if fin.status != "done":
-        problems.append(f"{fin.detail} (limit {TIME_LIMIT_S} s)")
+        problems.append(f"{fin.detail} (limit {limit} s)")
         return problems + _output_problems(fin, None)
     rep = fin.payload
     outcome = rep["outcome"]
@@ -656,8 +700,8 @@ def check_case(case: Case, fin: Finished, workdir: Path, path: ExecPath = EXECUT
     if outcome[0] == "ok" and len({repr(r) for r in outcome[1]}) > 1:
         problems.append("repeated calls with the same arguments and seed gave different results: "
                         + " / ".join(repr(r)[:120] for r in outcome[1]))
-    if rep["elapsed"] >= TIME_LIMIT_S:
-        problems.append(f"compile + run took {rep['elapsed']:.2f} s (limit {TIME_LIMIT_S} s)")
+    if rep["elapsed"] >= limit:
+        problems.append(f"compile + run took {rep['elapsed']:.2f} s (limit {limit} s)")
     if rep["peak_mb"] > case.max_memory_mb:
         problems.append(f"peak memory grew by {rep['peak_mb']:.0f} MB (limit {case.max_memory_mb} MB)")
     problems += [f"host state: {p}" for p in rep["problems"]]
