@@ -95,7 +95,8 @@ EXECUTION_PATHS: tuple[ExecPath, ...] = (
     ExecPath("python", compile_kw=(("allow_python", True),), source_suffix=FORCE_PYTHON_TIER,
              limits_over=(("timeout_s", 1.0),), derive=_python_expectation, worker=True),   # RestrictedPython tier
     # in-process, and each library-function call first as a one-execution grid on the numba
-    # backend (Library.batch), which must give the reference path's answer
+    # backend (Library.batch), a sampler's through the jitted sampler (Library.sample), which
+    # must give the reference path's answer
     ExecPath("numba", jit=True, slack_s=25.0),
 )
 PATH_NAMES = frozenset(p.name for p in EXECUTION_PATHS)
@@ -445,7 +446,15 @@ def _jitted(lib, case: Case, frame, args):
     reference path sees the call; None where it does not apply (not a library function, no
     frame, a value the grid API cannot take)."""
     info = lib.functions.get(case.call)
-    if info is None or info.kind != "library" or frame is None or case.raw:
+    if info is None or frame is None or case.raw:
+        return None
+    if info.kind == "sampler" and not args:       # the jitted sampler, seeded as the call is
+        run = lib.sample(1, seed=case.seed, frame=frame, backend="numba")
+        programs = list(run)
+        if run.backend != "numba":
+            return None
+        return bool(programs), [p.as_tuple() for p in programs[0].parts] if programs else []
+    if info.kind != "library":
         return None
     try:
         b = lib.batch(case.call, [frame.as_tuple()], [args], backend="numba")
@@ -466,7 +475,7 @@ def _call_once(lib, case: Case, frame, args, path: ExecPath = None):
         if jit is not None and jit[0]:
             raise JitMismatch("the jitted run returned parts where the reference path raised") from None
         raise
-    if jit is not None and jit != (True, [tuple(float(getattr(p, k)) for k in PART_FIELDS) for p in parts]):
+    if jit is not None and jit != (True, [tuple(getattr(p, k) for k in PART_FIELDS) for p in parts]):
         raise JitMismatch(f"the jitted run gave {jit!r:.300} where the reference path gave parts")
     return [part_key(p) for p in parts]
 
