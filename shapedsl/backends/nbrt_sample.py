@@ -2,7 +2,8 @@
 ``Part`` carries, ``random`` calls on the run's generator, and the record of the sampler's
 library calls.
 
-In a sampler module a part is a 10-tuple of floats (:data:`SPART_T`): the six box fields, then
+In a sampler module a frame is a 7-tuple (the six fields and its serial, 0 for the sampler's
+own frame) and a part a 10-tuple of floats (:data:`SPART_T`): the six box fields, then
 the library function it was made under (``st[ORIGIN]``, an index into the module's function
 table, -1 for none), its name (an enum index, -1 for ``None``), a mask of the fields whose
 Python type is ``int``, and its serial number in the run (``st[1]`` after it was counted), so
@@ -26,6 +27,7 @@ from shapedsl.backends.nbrt import grow, isub, tup_get
 SPART_T = types.UniTuple(types.float64, 10)
 ORIGIN = 8      # st[ORIGIN]: the library function parts are made under (-1: none)
 RUN = 9         # st[RUN]: the run's number in its batch, from 1 (``rec_parts`` marks parts with it)
+FRAMES = 10     # st[FRAMES]: frames made in the run (a frame's 7th field is its serial; 0: the sampler's own)
 WIDTH = 10
 
 
@@ -39,7 +41,7 @@ def mkpart_s(w, h, d, x, y, z, name, mask, st):
 
 @njit(cache=True)
 def sampler_state(step_limit, part_limit, list_limit, cell_limit):
-    st = np.zeros(RUN + 1, dtype=np.int64)
+    st = np.zeros(FRAMES + 1, dtype=np.int64)
     st[2] = step_limit
     st[3] = part_limit
     st[6] = list_limit
@@ -56,6 +58,7 @@ def start_run(st, rs, seed):
     st[5] = 0
     st[ORIGIN] = -1
     st[RUN] += 1
+    st[FRAMES] = 0
     NR.seed_int(rs, seed)
 
 
@@ -124,8 +127,16 @@ def rnd_choices_w(seq, weights, k, rs, st):
 # ----------------------------------------------------------------- the record of library calls
 @njit(cache=True)
 def rec_frame(tf, cf):
-    for j in range(6):
+    for j in range(7):
         tf.append(cf[j])
+
+
+@njit(cache=True)
+def mkframe_s(w, h, d, x, y, z, st):
+    """``CoordFrame(...)`` in a sampler module: the six fields and the frame's serial in the
+    run, so the decoder gives a call the very frame object CPython would."""
+    st[FRAMES] += 1
+    return (w, h, d, x, y, z, float(st[FRAMES]))
 
 
 @njit(cache=True)

@@ -98,6 +98,8 @@ class CallGen:
             nums = [self.number(a) for a in fields]
             # CPython keeps the fields as given: a frame of floats only where every field is one
             floats = all(self.ft.of(a) == FLOAT for a in fields)
+            if self.mod.sampler:
+                return f"mkframe_s({', '.join(nums)}, st)", "F" if floats else "Fn"
             return f"({', '.join(nums)})", "F" if floats else "Fn"
         if node.keywords:
             raise Unsupported(f"{name}() with keyword arguments", node.span)

@@ -307,7 +307,7 @@ class FunctionGen(ExprGen):
         if t == "b":
             return "False"
         if t in ("P", "F", "Fn"):
-            return "(" + "0.0, " * (10 if t == "P" and self.mod.sampler else 6) + ")"
+            return "(" + "0.0, " * ((10 if t == "P" else 7) if self.mod.sampler else 6) + ")"
         if t in ("L", EMPTY):
             return "List.empty_list(PART_T)"
         if isinstance(t, tuple) and t[0] == "A":

@@ -49,7 +49,7 @@ def sample_batch(seeds, frames, step_limit, part_limit):
     status = np.zeros(n, dtype=np.int8)
     offs = np.zeros((n + 1, 4), dtype=np.int64)
     for k in range(n):
-        cf = (frames[k, 0], frames[k, 1], frames[k, 2], frames[k, 3], frames[k, 4], frames[k, 5])
+        cf = (frames[k, 0], frames[k, 1], frames[k, 2], frames[k, 3], frames[k, 4], frames[k, 5], 0.0)
         start_run(st, rs, seeds[k])
         try:
             res = {entry}(cf, st, rs, tr)
@@ -108,8 +108,8 @@ class SamplerExecutor:
 
     def run(self, seeds, frames: list) -> list[Optional[SampledProgram]]:
         """Each seed's program, or None where the reference path must decide (``frames``: one
-        CoordFrame of float fields per seed; a frame a call receives with the same fields is
-        that object, as when the sampler passes its own frame on)."""
+        CoordFrame of float fields per seed; a call given the sampler's own frame receives that
+        object, a frame the sampler made receives one object per frame made, as in CPython)."""
         chunk = self.execute(seeds, frames)
         return [chunk.program(k) for k in range(len(chunk))]
 
@@ -126,8 +126,7 @@ class SamplerExecutor:
         if c.status[k] != 1:
             return None
         self._names = c.names
-        frame = c.frames[k]
-        made: dict = {frame.as_tuple(): frame}
+        made: dict = {(0.0,): c.frames[k]}       # frames by (serial,), parts by serial
         (r0, f0, i0, _), (r1, _, i1, _) = c.offs[k], c.offs[k + 1]
         try:
             calls = self._calls(c.tf, f0, c.ti, i0, i1, made)
@@ -203,12 +202,12 @@ class SamplerExecutor:
             bound = {}
             for name, kind in zip(names, kinds):
                 if kind == "F":
-                    fields = tuple(tf[fp:fp + 6])
-                    frame = made.get(fields)
+                    key = (tf[fp + 6],)
+                    frame = made.get(key)
                     if frame is None:
-                        frame = made[fields] = _new_frame(*fields)
+                        frame = made[key] = _new_frame(*tf[fp:fp + 6])
                     bound[name] = frame
-                    fp += 6
+                    fp += 7
                 elif kind == "f":
                     bound[name] = tf[fp]
                     fp += 1

@@ -79,6 +79,9 @@ def sample_shape(G_CF: CoordFrame) -> List[Part]:
     tri = random.triangular(0.0, 1.0, 0.25) + random.triangular()
     parts.append(_box(f"{pick}{r:03d}_{two[1]!r}", w * random.normalvariate(1.0, 0.05)))
     parts.append(Part(1, 2, 3, random.uniform(0, 1) + few[1] * tri, order[0], 0, name=None))
+    twin = CoordFrame(G_CF.width, G_CF.height, G_CF.depth, G_CF.x_pos, G_CF.y_pos, G_CF.z_pos)
+    if random.random() < 0.3:
+        parts += slab(G_CF, n=1) + slab(twin, n=1) + slab(twin) + slab(G_CF)
     if random.random() < 0.1:
         raise ValueError("a bad draw: skipped, as on the reference path")
     return parts
@@ -92,7 +95,9 @@ def _key(prog):
               [(k, type(v), v) for k, v in c.params.items()], [part(q) for q in c.parts]) for c in prog.calls]
     # identity: each result part is the very object the call that returned it holds
     shared = [[(i, j) for i, c in enumerate(prog.calls) for j, x in enumerate(c.parts) if x is q] for q in prog.parts]
-    return prog.seed, calls, [part(q) for q in prog.parts], shared
+    # and each call's frame is the object of the first call given the same one
+    frames = [next(i for i, d in enumerate(prog.calls) if d.frame is c.frame) for c in prog.calls]
+    return prog.seed, calls, [part(q) for q in prog.parts], shared, frames
 
 
 def _same(lib, n, seed=0, frame=None):
@@ -111,8 +116,9 @@ def features():
 
 def test_every_feature_equals_the_reference(features):
     got = _same(features, 400, seed=3)
-    assert {c[0] for _, calls, _, _ in got for c in calls} == {"slab", "pair"}
-    assert any(part[1][3] is int for _, _, parts, _ in got for part in parts)     # an int field kept
+    assert {c[0] for _, calls, _, _, _ in got for c in calls} == {"slab", "pair"}
+    assert any(part[1][3] is int for _, _, parts, _, _ in got for part in parts)     # an int field kept
+    assert any(frames != list(range(len(frames))) for *_, frames in got)          # frames shared
     assert min(seed for seed, *_ in got) >= 3 and len({seed for seed, *_ in got}) == 400
 
 
