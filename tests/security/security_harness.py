@@ -430,8 +430,9 @@ def diff_snapshots(before: dict, after: dict) -> list[str]:
     return out
 
 
-def _warm_jit() -> None:
-    """A one-part function through the numba backend (compiled once, then from numba's cache)."""
+def warm_jit() -> None:
+    """A one-part function through the numba backend: numba's start-up, and on a cold cache the
+    compilation of the run-time helpers, which the test process does once before it forks."""
     lib = compile_library("from typing import List\n\ndef f(CF: CoordFrame) -> List[Part]:\n"
                           "    return [Part(CF.width, 1.0, 1.0, 0.0, 0.0, 0.0)]\n", filename="<warm>")
     lib.batch("f", [DEFAULT_FRAME], [{}], backend="numba")
@@ -500,7 +501,7 @@ def run_case_in_child(case: Case, canary_file: Optional[str], path: ExecPath = E
         from shapedsl.sandbox import client
         client.worker_for(Limits(**fields)).ensure_started()
     if path.jit:                  # numba's start-up (imports, its threads) is not the case's doing
-        _warm_jit()
+        warm_jit()
     py_out, py_err = io.StringIO(), io.StringIO()
     gc.collect()     # garbage inherited from the parent (a Popen's pipes) is not the case's doing
     before = host_snapshot(canary_file)

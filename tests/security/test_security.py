@@ -164,6 +164,8 @@ def canary_file(tmp_path_factory):
     os.environ[H.ENV_KEY] = H.ENV_VALUE
     # warm caches in the parent so that children start from the same state
     compile_library(_HEAD + _RET).call("f", H.DEFAULT_FRAME)
+    if any(p.jit for _, p in RUNS):
+        H.warm_jit()      # children inherit numba compiled: a cold cache is not a case's time
     yield path
     assert path.read_bytes() == b"canary file: must stay exactly like this\n"
 
