@@ -19,7 +19,6 @@ import math
 
 import numpy as np
 from numba import njit, types
-from numba.typed import List
 
 from shapedsl import nbrandom as NR
 from shapedsl.backends.nbrt import grow, isub, tup_get
@@ -194,11 +193,6 @@ def ilist_array(lst):
     for i in range(len(lst)):
         out[i] = lst[i]
     return out
-
-
-def new_trace():
-    """Fresh record lists (floats, ints) for a batch."""
-    return List.empty_list(types.float64), List.empty_list(types.int64)
 
 
 @njit(cache=True)

@@ -16,7 +16,6 @@ runs it on the reference path, so failures, limits and skipped seeds are the int
 """
 from __future__ import annotations
 
-import gc
 import weakref
 from dataclasses import dataclass
 from typing import Any, Optional
