@@ -5,7 +5,7 @@ plain CPython ``exec`` of the same source, measured in the same process.
     python benchmarks/exec.py --lib examples/chair/library.py --dump pedestal_base
 
 For each library function, with its default parameters on one frame: CPython (the source
-exec'd in ``shapedsl.pyref.namespace()``, what a user would otherwise run), ``Library.call`` on
+exec'd in ``shapedsl.runtime.pyref.namespace()``, what a user would otherwise run), ``Library.call`` on
 the compiled path (the default) and on the reference interpreter (``lib.engine =
 "interpreter"``), and the numba grid backend through ``Library.batch`` (one call per batch,
 and per execution in a batch of 64 frames x 16 parameter sets; executors compiled before
@@ -13,7 +13,7 @@ timing, so compiling is not counted).  Every path's parts are checked equal to C
 before timing.  Times are process CPU time (best of ``--repeat``), so other load on the
 machine counts less.  Ends with the geometric mean of compiled / CPython.  ``--dump NAME``
 prints the Python source the compiled path generates for function NAME (its ``_spec`` and
-``_entry``; ``shapedsl.compiled_rt.compile_function``) instead, or why it has none.
+``_entry``; ``shapedsl.backends.compiled.runtime.compile_function``) instead, or why it has none.
 """
 from __future__ import annotations
 
@@ -45,7 +45,7 @@ def rows(parts) -> list[tuple]:
 
 def bench_library(path: Path, number: int, repeat: int, numba: bool) -> list[float]:
     import shapedsl
-    from shapedsl import pyref
+    from shapedsl.runtime import pyref
     lib = shapedsl.load_library(path)
     ns = pyref.namespace()
     exec(compile(lib.source, str(path), "exec"), ns)       # the user's plain-CPython alternative
@@ -96,7 +96,7 @@ def bench_library(path: Path, number: int, repeat: int, numba: bool) -> list[flo
 def dump(paths: list[str], name: str) -> None:
     """The generated source of function ``name`` in each library of ``paths`` that has it."""
     import shapedsl
-    from shapedsl.compiled_rt import compile_function
+    from shapedsl.backends.compiled.runtime import compile_function
     for path in paths:
         lib = shapedsl.load_library(path)
         if name in lib.functions:

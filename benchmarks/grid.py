@@ -60,7 +60,7 @@ def main(argv=None) -> None:
     args = ap.parse_args(argv)
     import shapedsl
     from shapedsl.backends.base import backend_names, get_backend, grid_strings, group_by_kinds
-    from shapedsl.backends.reference import run_reference
+    from shapedsl.backends.per_call import run_reference
     lib = shapedsl.load_library(args.library)
     info = lib.functions[args.function]
     rng = random.Random(0)
@@ -84,7 +84,7 @@ def main(argv=None) -> None:
         ex, comp_w, _ = timed(lambda: be.compile(lib, args.function, kinds, lib.limits, strings))
         runs = {name: ex}
         if name == "numba":
-            from shapedsl.backends.numba_exec import compile_batch
+            from shapedsl.backends.numba.executor import compile_batch
             runs["numba, typed-list path"] = compile_batch(lib, args.function, kinds, lib.limits, strings, sink=False)
         best = {}
         for _ in range(args.repeat):                         # interleaved: the same load on both

@@ -1,9 +1,9 @@
 """Benchmark (not a test): programs/s of each example category's sampler through
 ``Library.sample`` (sampled, executed, every library call recorded with its parameters and
 parts) on the reference path (``backend="reference"``: the compiled Python of
-``shapedsl.compiled``) and jitted (``backend="numba"``: ``shapedsl.backends.numba_sampler``,
+``shapedsl.backends.compiled.compiler``) and jitted (``backend="numba"``: ``shapedsl.backends.numba.sampler``,
 CPython's random in numba), against plain CPython running the same sampler (``random.seed(s)`` then
-``sample_shape(frame)`` on the source exec'd in ``shapedsl.pyref.namespace()``, which records
+``sample_shape(frame)`` on the source exec'd in ``shapedsl.runtime.pyref.namespace()``, which records
 nothing), and the reference interpreter (``lib.engine = "interpreter"``), measured in the same
 process.
 
@@ -29,7 +29,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 def main() -> None:
     import shapedsl
-    from shapedsl import pyref
+    from shapedsl.runtime import pyref
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--n", type=int, default=500, help="programs per timing run")
     ap.add_argument("--repeat", type=int, default=5)

@@ -53,7 +53,8 @@ def cold_phases(seed: str) -> None:
     """CPU seconds per phase of the default policy, cold, then of the jitted path everywhere."""
     import collections
     _fresh_caches()
-    from shapedsl.backends import grid, numba_exec
+    from shapedsl.backends import grid
+    from shapedsl.backends.numba import executor as numba_exec
     from shapedsl.validate import pipeline, runner
     spent: dict = collections.defaultdict(float)
 
@@ -96,7 +97,7 @@ def measure_constants(seed: str) -> None:
     _fresh_caches()
     from shapedsl.backends import cost
     from shapedsl.backends.base import get_backend, grid_strings, group_by_kinds
-    from shapedsl.backends.reference import run_reference
+    from shapedsl.backends.per_call import run_reference
     from shapedsl.library import compile_library, load_library, read_file
     from shapedsl.validate import metric
     from shapedsl.validate.applications import extract

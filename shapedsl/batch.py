@@ -92,7 +92,7 @@ def run_batch(lib, name: str, frames, paramsets=None, limits=None, backend: str 
 def complete_paramsets(info, paramsets: list[dict]) -> tuple[list[int], list[dict]]:
     """The indices of the parameter sets that fit ``info``'s typed signature (what
     ``Library.call`` checks before running) and those sets with every default filled in."""
-    from shapedsl.arguments import check_arguments
+    from shapedsl.runtime.arguments import check_arguments
     params = info.signature.shape_params
     good, full = [], []
     for k, ps in enumerate(paramsets):

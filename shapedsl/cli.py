@@ -121,7 +121,7 @@ def check(files, as_json, probes, seed, allow_python):
 @click.option("--seed", default=0, show_default=True, type=int, help="Seed of this run's random generator.")
 def run(file, function, frame, param, seed):
     """Run a program (or one library function) and print its parts as JSON."""
-    from shapedsl.arguments import check_arguments, frame_from_cli, parse_cli_value
+    from shapedsl.runtime.arguments import check_arguments, frame_from_cli, parse_cli_value
     from shapedsl.library import load_library, load_program
     kwargs = {}
     for item in param:

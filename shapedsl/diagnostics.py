@@ -100,7 +100,7 @@ CODES: dict[str, str] = {
     "SD601": "library not found",
     "SD602": "imported name not in library",
     "SD603": "no program() function",
-    # SD7xx the library interface contract (shapedsl.contract): rejects that function only
+    # SD7xx the library interface contract (shapedsl.analysis.contract): rejects that function only
     "SD701": "library function does not return a list",
     "SD702": "library function returns a mixed or nested list",
     "SD703": "library function returns None on some path",

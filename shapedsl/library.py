@@ -4,7 +4,7 @@
 >>> lib.functions["sled_base"].signature
 >>> parts = lib.call("sled_base", CoordFrame(0.5, 0.4, 0.5, 0, -0.3, 0), leg_size=0.08)
 
-Every call runs in a fresh :class:`~shapedsl.interp.Interpreter` under :class:`Limits`;
+Every call runs in a fresh :class:`~shapedsl.runtime.interp.Interpreter` under :class:`Limits`;
 arguments are copied in and results validated on the way out, so nothing a library does can
 reach the caller's objects, and every failure is a :class:`ShapeDSLError` subclass.
 """
@@ -19,20 +19,22 @@ from typing import Any, Optional
 
 import dataclasses
 
-from shapedsl import builtins as B
-from shapedsl import contract, ir, tiers
+from shapedsl.runtime import builtins as B
+from shapedsl.analysis import contract
+from shapedsl import ir
+from shapedsl.sandbox import tiers
 from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
                                   error)
-from shapedsl.docstring import DocString, parse_docstring
-from shapedsl.compiled_rt import CompiledRuntime
-from shapedsl.fastcall import DECLINED, make_plan, plain_parts
-from shapedsl.interp import Interpreter, ModuleState, UserFunction
-from shapedsl.infer import infer_module
+from shapedsl.frontend.docstring import DocString, parse_docstring
+from shapedsl.backends.compiled.runtime import CompiledRuntime
+from shapedsl.backends.compiled.callplan import DECLINED, make_plan, plain_parts
+from shapedsl.runtime.interp import Interpreter, ModuleState, UserFunction
+from shapedsl.analysis.typeinfer import infer_module
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
-from shapedsl.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
-from shapedsl.parse import check_tree_shape, parse_source, parse_text
-from shapedsl.state import ModuleSnapshot
+from shapedsl.frontend.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
+from shapedsl.frontend.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.runtime.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import FIELDS, CoordFrame, Part
 
@@ -89,7 +91,7 @@ class FunctionInfo:
     defn: ir.FunctionDef
     valid_options_ir: Optional[tuple] = None   # lowered Valid-options expressions
     tier: str = "subset"
-    rejected: tuple = ()           # for kind "rejected": the contract errors (shapedsl.contract)
+    rejected: tuple = ()           # for kind "rejected": the contract errors (shapedsl.analysis.contract)
 
     @property
     def is_stub(self) -> bool:
@@ -315,12 +317,12 @@ class Library:
         self.python = built.python or set()
         self.engine = "compiled"      # or "interpreter": the reference path (differential tests)
         self._loaded: Optional[ModuleSnapshot] = None   # see _snapshot
-        self._plans: dict = {}        # function name -> shapedsl.fastcall.CallPlan or None
+        self._plans: dict = {}        # function name -> shapedsl.backends.compiled.callplan.CallPlan or None
         self._trace_names: dict = {}  # function name -> (frame name, parameter names): sampling.py
         self.search_dirs = built.search_dirs
         self.state = Interpreter(limits).init_module(self.module, g)
         self.functions: dict[str, FunctionInfo] = {}
-        self.types = infer_module(self.module)   # one type inference pass (shapedsl.infer)
+        self.types = infer_module(self.module)   # one type inference pass (shapedsl.analysis.typeinfer)
         self.state.types = self.types
         extra: list[Diagnostic] = []
         for name, defn in self.module.functions.items():
@@ -401,7 +403,7 @@ class Library:
         return plan
 
     def _run_fast(self, name: str, cf, args, kwargs, seed, limits: Limits, trace=None):
-        """The result from the fast lane (:mod:`shapedsl.fastcall`), or ``DECLINED`` when this
+        """The result from the fast lane (:mod:`shapedsl.backends.compiled.callplan`), or ``DECLINED`` when this
         call takes the general path."""
         plan = self._plans.get(name, _NO_PLAN)
         if plan is _NO_PLAN:
@@ -468,7 +470,7 @@ class Library:
         if cf is not None:
             call_args.insert(0, to_frame(cf))
         if info.kind == "library":        # the typed signature, before any library code runs
-            from shapedsl.arguments import check_arguments
+            from shapedsl.runtime.arguments import check_arguments
             check_arguments(info, call_args[1:], kwargs)
         if name in self.python or limits.isolate:
             result = self.call_raw(name, *call_args, seed=seed, limits=limits, **kwargs)

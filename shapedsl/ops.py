@@ -2,7 +2,7 @@
 
 The reference interpreter calls :func:`apply` (CPython's own operator plus shapedsl's limits)
 and constant folding in the lowering calls the same :func:`apply`.  An operator's meaning lives
-in one row here; each backend owns how it emits the operator (``shapedsl.backends.numba_ops``
+in one row here; each backend owns how it emits the operator (``shapedsl.backends.numba.ops``
 for the numba generator), and its differential tests hold it to this table.
 """
 from __future__ import annotations

@@ -85,7 +85,7 @@ class Samples:
     count towards ``n``; at most ``10 * n + 100`` seeds are tried, so a sampler that always
     fails ends the iteration instead of looping forever.
 
-    ``backend``: ``"numba"`` runs the sampler jitted (:mod:`shapedsl.backends.numba_sampler`:
+    ``backend``: ``"numba"`` runs the sampler jitted (:mod:`shapedsl.backends.numba.sampler`:
     CPython's ``random`` bit for bit, a chunk of seeds per call) where it translates, any seed
     it cannot decide on the reference path; ``"reference"`` runs every seed through
     ``Library.call_traced``; ``"auto"`` jits when the cost model says the run is long enough
@@ -150,7 +150,7 @@ class Samples:
         if self.requested == "reference":
             self.reason = "the reference path was asked for"
             return None
-        from shapedsl.backends.numba_sampler import sampler_for
+        from shapedsl.backends.numba.sampler import sampler_for
         executor, self.reason = sampler_for(self.lib, self.sampler, self.frame, self.n,
                                             force=self.requested == "numba")
         return executor

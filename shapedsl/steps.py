@@ -2,7 +2,7 @@
 
 One table, read by the reference interpreter and by every backend's generator, so a step limit
 fires on every path for the same programs.  Built-ins charge ``ITEM`` per item they consume
-(``shapedsl.builtins``); comparing or formatting a container charges ``ITEM`` per element.
+(``shapedsl.runtime.builtins``); comparing or formatting a container charges ``ITEM`` per element.
 """
 from __future__ import annotations
 

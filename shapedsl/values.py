@@ -68,7 +68,7 @@ class Part(_Box):
     """An axis-aligned cuboid part.  ``name`` is its label (``make_part`` keeps it) and
     ``origin`` names the library function whose call produced it (for colouring), or None.
     ``_valid`` (never visible to library code) is True only for a part the compiled path
-    made and proved to be what ``shapedsl.fastcall.plain_parts`` accepts; else None."""
+    made and proved to be what ``shapedsl.backends.compiled.callplan.plain_parts`` accepts; else None."""
     __slots__ = ("name", "origin", "_valid")
 
     def __init__(self, width, height, depth, x_pos, y_pos, z_pos, name: Optional[str] = None,

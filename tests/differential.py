@@ -1,4 +1,4 @@
-"""Run the same library under CPython (shapedsl.pyref) and under the reference interpreter,
+"""Run the same library under CPython (shapedsl.runtime.pyref) and under the reference interpreter,
 and reduce both outcomes to comparable values: exact reprs of every part field (so int vs
 float and the last bit of a float count) or the CPython exception class name."""
 from __future__ import annotations
@@ -7,7 +7,8 @@ import math
 import random
 
 import shapedsl
-from shapedsl import probe_values, pyref
+from shapedsl.check import probes as probe_values
+from shapedsl.runtime import pyref
 from shapedsl.library import NO_DEFAULT
 from shapedsl.values import FIELDS
 

@@ -11,8 +11,10 @@ from pathlib import Path
 import pytest
 
 import shapedsl
-from shapedsl import (CompileError, CoordFrame, InvalidOutputError, Limits, Part, ResourceLimitError,
-                      ShapeDSLError, UserCodeError, compile_library, load_library, load_program, pyref)
+from shapedsl import (
+    CompileError, CoordFrame, InvalidOutputError, Limits, Part, ResourceLimitError, ShapeDSLError,
+    UserCodeError, compile_library, load_library, load_program)
+from shapedsl.runtime import pyref
 from shapedsl.ir import T
 from shapedsl.library import NO_DEFAULT
 
@@ -308,7 +310,7 @@ def test_user_raise_keeps_class_and_message():
 
 
 def test_argument_errors_at_the_api_boundary(lib):
-    from shapedsl.arguments import ArgumentError
+    from shapedsl.runtime.arguments import ArgumentError
     with pytest.raises(ArgumentError) as info:
         lib.call("slats", CF, bogus=1)
     assert "has no parameter 'bogus' (its parameters are: num_slats, gap, style, has_rail)" in str(info.value)
@@ -333,7 +335,7 @@ def test_argument_errors_at_the_api_boundary(lib):
     ({"has_rail": 1}, "parameter 'has_rail' expects bool, got int 1"),
 ])
 def test_arguments_are_checked_against_the_typed_signature(lib, kwargs, message):
-    from shapedsl.arguments import ArgumentError
+    from shapedsl.runtime.arguments import ArgumentError
     with pytest.raises(ArgumentError) as info:
         lib.call("slats", CF, **kwargs)
     assert message in str(info.value)
@@ -343,7 +345,7 @@ def test_arguments_are_checked_against_the_typed_signature(lib, kwargs, message)
 
 
 def test_out_of_range_numbers_pass_through_the_api(lib):
-    from shapedsl.arguments import check_arguments
+    from shapedsl.runtime.arguments import check_arguments
     info = lib.functions["slats"]
     lo, hi = info.signature.params[1].range
     assert check_arguments(info, (), {"num_slats": int(hi) + 3}) == \
@@ -507,7 +509,7 @@ def test_undefined_name_raises_name_error_where_cpython_does():
         lib.call("other", cf)
     assert (info.value.error_type, info.value.user_message) == ("NameError", "name 'mathh' is not defined")
     ns = {}
-    from shapedsl import pyref
+    from shapedsl.runtime import pyref
     ns = pyref.namespace()
     exec(compile(_TYPO, "typo.py", "exec"), ns)
     with pytest.raises(NameError, match="name 'scal' is not defined"):

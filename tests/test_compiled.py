@@ -1,4 +1,4 @@
-"""The compiled reference path (shapedsl.compiled) equals the interpreter, outcome by outcome:
+"""The compiled reference path (shapedsl.backends.compiled.compiler) equals the interpreter, outcome by outcome:
 every part field (repr, so int vs float and float bits count), the error type, message and
 span, and which limit fires, on the corpus, every example library and proposal, and
 hypothesis-generated programs."""
@@ -13,7 +13,7 @@ from hypothesis import strategies as st
 
 import shapedsl
 from differential import FRAMES, parameter_sets
-from shapedsl.compiled_rt import fallback_reason
+from shapedsl.backends.compiled.runtime import fallback_reason
 from test_differential_hypothesis import programs
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -84,7 +84,7 @@ def test_generated_programs_compiled_equals_interpreter(src, args, steps):
 def test_specialised_entry_equals_interpreter(src, args, steps):
     # a float parameter gives the function a specialised entry (FunctionCompiler.specialise:
     # float locals unguarded), which a float argument takes and an int one does not
-    from shapedsl.compiled_rt import compiled_entry
+    from shapedsl.backends.compiled.runtime import compiled_entry
     lib = shapedsl.compile_library(src.replace("def compute(a, b, c):", "def compute(a: float, b, c):"),
                                    filename="<gen>")
     limits = shapedsl.Limits(steps=steps) if steps else None
@@ -163,7 +163,8 @@ def test_nested_functions_and_unknown_nodes():
     assert both(lib, "f", shapedsl.CoordFrame(1, 1, 1, 0, 0, 0), k=None, raw=True)[0] == "raise"
     # a node kind the generator does not know: that function runs on the interpreter
     from dataclasses import dataclass
-    from shapedsl import compiled_rt, ir
+    from shapedsl.backends.compiled import runtime as compiled_rt
+    from shapedsl import ir
     @dataclass(frozen=True)
     class Mystery:
         span: object
@@ -174,7 +175,7 @@ def test_nested_functions_and_unknown_nodes():
 
 
 def test_generated_code_has_no_user_text():
-    from shapedsl.compiled_rt import compile_function
+    from shapedsl.backends.compiled.runtime import compile_function
     src = "def evil_name__(CF: CoordFrame) -> list:\n    __x = 'import os'\n    return [Part(1, 1, 1, 0, 0, 0, name=__x)]\n"
     lib = shapedsl.compile_library(src.replace("__x", "xx"))
     entry, reason, code = compile_function(lib.state.globals["evil_name__"], lib.limits)
@@ -185,7 +186,7 @@ def test_generated_code_has_no_user_text():
 
 def test_every_step_limit_fires_at_the_same_statement():
     # straight-line runs are charged at once when no charge in them can reach a check
-    # (shapedsl.compiled_cost): at every budget the same limit fires at the same statement
+    # (shapedsl.backends.compiled.segments): at every budget the same limit fires at the same statement
     lib = shapedsl.load_library(ROOT / "examples" / "chair" / "library.py")
     frame = shapedsl.CoordFrame(*FRAMES[0])
     for name in ("four_leg_base", "ladder_back", "pedestal_base", "sample_shape"):
@@ -206,14 +207,14 @@ def test_example_programs_compiled_equals_interpreter(path: Path):
 
 
 def test_direct_calls_are_the_builtins_table():
-    # compiled_calls._DIRECT is read off shapedsl.builtins (one definition): every entry is the
+    # compiled_calls._DIRECT is read off shapedsl.runtime.builtins (one definition): every entry is the
     # table's own `direct`, and the built-in's impl computes exactly that function
-    from shapedsl import builtins as B
-    from shapedsl.compiled_calls import _DIRECT
+    from shapedsl.runtime import builtins as B
+    from shapedsl.backends.compiled.calls import _DIRECT
     from shapedsl.ops import LimitExceeded, check_int
     table = {b.name: b for b in list(B.FUNCTIONS.values()) + list(B.MATH.attrs.values()) if isinstance(b, B.Builtin)}
     assert {"len", "abs", "round", "int", "float", "range", "zip", "enumerate", "math.sqrt"} <= set(_DIRECT)
-    rt = shapedsl.interp.Interpreter()
+    rt = shapedsl.runtime.interp.Interpreter()
     samples = [(0.5,), (-2,), (2.5,), (3, 2), (1e300, 1e300), (-0.0,), ("7",), ([1, 2],), ([1, 2], (3, 4)), (2 ** 70,), ()]
 
     def run(f):
@@ -230,7 +231,7 @@ def test_direct_calls_are_the_builtins_table():
 
 
 def test_fast_lane_reuse_keeps_calls_apart():
-    # the fast lane (shapedsl.fastcall) keeps a runtime whose run ended for the next call, the
+    # the fast lane (shapedsl.backends.compiled.callplan) keeps a runtime whose run ended for the next call, the
     # bound defaults of the last frame and one entry per limits: interleaved calls with other
     # frames, arguments, seeds and limits (some stopped by a limit) each equal the interpreter
     lib = shapedsl.load_library(ROOT / "examples" / "chair" / "library.py")

@@ -11,10 +11,10 @@ import re
 import pytest
 
 import shapedsl
-from shapedsl import compiled_spec
-from shapedsl.compiled_rt import compile_function
-from shapedsl.compiled_spec import ListOf, sealed_lists
-from shapedsl.infer import FLOAT, infer_specialised, list_of
+from shapedsl.backends.compiled import specialise as compiled_spec
+from shapedsl.backends.compiled.runtime import compile_function
+from shapedsl.backends.compiled.specialise import ListOf, sealed_lists
+from shapedsl.analysis.typeinfer import FLOAT, infer_specialised, list_of
 from test_compiled import both
 
 FRAME = shapedsl.CoordFrame(1.0, 0.8, 0.9, 0.0, 0.1, 0.0)

@@ -1,13 +1,14 @@
 """The compiled path's specialised entry ``_spec`` takes the kinds of its locals from
-shapedsl.infer (compiled_spec.spec_kinds), not from an analysis of its own: what infer does not
+shapedsl.analysis.typeinfer (compiled_spec.spec_kinds), not from an analysis of its own: what infer does not
 know comes back guarded, an int-or-float or a bool local is no "f" or "i", and a kind the
 emitter cannot carry (an item of a local list) is dropped without losing the rest."""
 from __future__ import annotations
 
 import shapedsl
-from shapedsl import compiled_spec, ir
-from shapedsl.compiled_rt import compile_function
-from shapedsl.infer import UNKNOWN, infer_specialised
+from shapedsl.backends.compiled import specialise as compiled_spec
+from shapedsl import ir
+from shapedsl.backends.compiled.runtime import compile_function
+from shapedsl.analysis.typeinfer import UNKNOWN, infer_specialised
 
 SRC = '''
 def f(a: float, flag: bool):

@@ -1,5 +1,5 @@
-"""Issue 10 §4: one type-inference pass over the IR (shapedsl.infer) and the interface contract
-it states (shapedsl.contract): a library function that breaks it is rejected with a code, a
+"""Issue 10 §4: one type-inference pass over the IR (shapedsl.analysis.typeinfer) and the interface contract
+it states (shapedsl.analysis.contract): a library function that breaks it is rejected with a code, a
 position and a hint; the rest of the file loads, runs and validates.  §8: the worker and the
 in-process path return the same parts (ints stay ints, origin kept)."""
 from __future__ import annotations
@@ -10,7 +10,7 @@ import shapedsl
 from shapedsl import CoordFrame, Limits, compile_library
 from shapedsl.check import check_source
 from shapedsl.diagnostics import CompileError
-from shapedsl.infer import FLOAT, INT, NUMBER, PART, STR, Type, infer_module, join, list_of
+from shapedsl.analysis.typeinfer import FLOAT, INT, NUMBER, PART, STR, Type, infer_module, join, list_of
 from shapedsl.library import build_module
 
 CF = CoordFrame(1, 1, 1, 0, 0, 0)
@@ -59,7 +59,7 @@ def legs(CF: CoordFrame, n: int = 4, style: str = "a") -> List[Part]:
 
 
 def test_infer_types_of_one_function_and_the_loaders_types():
-    from shapedsl.infer import infer_types
+    from shapedsl.analysis.typeinfer import infer_types
     src = 'def f(CF: CoordFrame, n: int = 2) -> list:\n    return [make_part("a", CF.width, 1, 1, 0, 0, 0) for i in range(n)]\n'
     fn = build_module(src, "x.py").module.functions["f"]
     assert infer_types(fn).return_type == list_of(PART)     # without the module: globals unknown
@@ -164,7 +164,7 @@ def sample_shape(G_CF: CoordFrame) -> List[Part]:
 
 
 def test_restricted_tier_has_the_subsets_math_and_random():
-    from shapedsl import builtins as B
+    from shapedsl.runtime import builtins as B
     from shapedsl.sandbox import restricted
     g = restricted.make_globals(0, set())
     assert set(vars(g["math"])) == set(B.MATH.attrs) and set(vars(g["random"])) == set(B.RANDOM.attrs)

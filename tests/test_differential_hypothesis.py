@@ -8,7 +8,7 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import shapedsl
-from shapedsl import pyref
+from shapedsl.runtime import pyref
 
 FLOATS = ["0.0", "-0.0", "0.5", "1.5", "2.5", "-2.5", "0.1", "1e-3", "3.0", "7.25", "-0.75"]
 INTS = [str(i) for i in range(-5, 8)]

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from shapedsl import compile_library
-from shapedsl.docstring import parse_docstring, split_top_level
+from shapedsl.frontend.docstring import parse_docstring, split_top_level
 
 DOC = '''
     Description: Vertical legs

@@ -9,7 +9,7 @@ import pytest
 
 from shapedsl.check import check_source
 from shapedsl.diagnostics import Severity
-from shapedsl.parse import _parser
+from shapedsl.frontend.parse import _parser
 
 GOLDEN = Path(__file__).resolve().parent / "golden" / "diagnostics"
 FILES = sorted(GOLDEN.glob("*.py"))

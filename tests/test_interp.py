@@ -1,7 +1,7 @@
 """The reference interpreter agrees with CPython.
 
 Every test runs the same source twice: through shapedsl (``compile_library(...).call_raw``)
-and through CPython (``exec`` in ``shapedsl.pyref.namespace()``), and compares the outcomes
+and through CPython (``exec`` in ``shapedsl.runtime.pyref.namespace()``), and compares the outcomes
 exactly: the type and repr of every value (so ``2`` is not ``2.0`` and ``-0.0`` is not
 ``0.0``), or the CPython exception class name.
 """
@@ -15,7 +15,8 @@ import textwrap
 import pytest
 
 import shapedsl
-from shapedsl import CoordFrame, ResourceLimitError, UserCodeError, compile_library, pyref
+from shapedsl import CoordFrame, ResourceLimitError, UserCodeError, compile_library
+from shapedsl.runtime import pyref
 
 # ------------------------------------------------------------------ harness
 

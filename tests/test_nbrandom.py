@@ -1,4 +1,4 @@
-"""shapedsl.nbrandom (CPython's random in numba-jitted code) equals CPython's random.Random,
+"""shapedsl.backends.numba.nbrandom (CPython's random in numba-jitted code) equals CPython's random.Random,
 draw by draw, over many seeds: every float exactly, every int, every index, and the errors."""
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ import random
 import numpy as np
 import pytest
 
-nb = pytest.importorskip("shapedsl.nbrandom")
+nb = pytest.importorskip("shapedsl.backends.numba.nbrandom")
 
 SEEDS = [0, 1, 2, 7, 42, -5, 2 ** 31, 2 ** 32 - 1, 2 ** 32, 2 ** 32 + 5, 2 ** 63 - 1, -(2 ** 63) + 1,
          2 ** 64 + 12345, 3 ** 60, 10 ** 30] + list(range(100, 140))

@@ -13,7 +13,7 @@ from lark import Token
 import shapedsl
 from shapedsl import CompileError, compile_library
 from shapedsl.check import check_source
-from shapedsl.parse import _parser, parse_source, read_source
+from shapedsl.frontend.parse import _parser, parse_source, read_source
 
 TERMINALS = {t.name for t in _parser().terminals} | {"$END"}
 

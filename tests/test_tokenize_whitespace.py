@@ -12,9 +12,9 @@ from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
 import shapedsl
-from shapedsl import pyref
+from shapedsl.runtime import pyref
 from shapedsl.diagnostics import CompileError
-from shapedsl.parse import _parser, parse_source
+from shapedsl.frontend.parse import _parser, parse_source
 
 WS = st.text(alphabet=" \t\f", max_size=5)
 STMTS = st.sampled_from(["if a:", "while a:", "b = 1", "pass", "c = (1 +\n{ws}2)", "d = 1 + \\\n{ws}2",

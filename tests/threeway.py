@@ -18,7 +18,7 @@ import shapedsl
 from differential import FRAMES, cpython_namespace, run_cpython, run_shapedsl
 from shapedsl.backends.base import backend_names
 from shapedsl.backends.grid import run_grid
-from shapedsl.backends.reference import run_reference
+from shapedsl.backends.per_call import run_reference
 
 
 @dataclass

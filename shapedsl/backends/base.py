@@ -58,8 +58,8 @@ class Backend(Protocol):
 
 # name -> "module:attribute" of a zero-argument factory; the reference interpreter is the spec
 BACKENDS: dict[str, str] = {
-    "reference": "shapedsl.backends.reference:ReferenceBackend",
-    "numba": "shapedsl.backends.numba_exec:NumbaBackend",
+    "reference": "shapedsl.backends.per_call:ReferenceBackend",
+    "numba": "shapedsl.backends.numba.executor:NumbaBackend",
 }
 GRID_DEFAULT = "numba"
 _INSTANCES: dict[str, Backend] = {}

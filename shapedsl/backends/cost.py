@@ -2,7 +2,7 @@
 
 A grid of E executions costs, on each path (CPU seconds, one core):
 
-- the reference path (``Library.call``: the compiled Python of :mod:`shapedsl.compiled`, per
+- the reference path (``Library.call``: the compiled Python of :mod:`shapedsl.backends.compiled.compiler`, per
   execution): ``E * EXECUTION_SECONDS["reference"]``;
 - a jitted backend: ``COMPILE_SECONDS[backend]`` once per function and parameter kinds (code
   generation plus numba's compilation; nothing when its module is already in the on-disk cache,

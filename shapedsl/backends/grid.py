@@ -17,7 +17,7 @@ import numpy as np
 from shapedsl.backends import cost
 from shapedsl.backends.base import (Declined, GridResult, NotWorthCompiling, concat, get_backend, grid_strings,
                                     group_by_kinds, splice)
-from shapedsl.backends.reference import execute_one, run_reference
+from shapedsl.backends.per_call import execute_one, run_reference
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 
 

@@ -31,8 +31,8 @@ from RestrictedPython import RestrictingNodeTransformer, compile_restricted_exec
 from RestrictedPython.Eval import default_guarded_getitem, default_guarded_getiter
 from RestrictedPython.Guards import guarded_iter_unpack_sequence, guarded_unpack_sequence, safer_getattr
 
-from shapedsl import builtins as B
-from shapedsl import pyref
+from shapedsl.runtime import builtins as B
+from shapedsl.runtime import pyref
 from shapedsl.ops import bounded_round
 
 
@@ -119,7 +119,7 @@ def _deepest_line(source: str) -> int:
     return line
 
 
-# the same names as the subset's facades (one whitelist, in shapedsl.builtins)
+# the same names as the subset's facades (one whitelist, in shapedsl.runtime.builtins)
 _MATH_NAMES = tuple(B.MATH.attrs)
 _RANDOM_NAMES = B._RANDOM_FUNCS
 

@@ -33,7 +33,7 @@ class Executed:
 
 def run_reference(lib: Library, name: str, frames: np.ndarray, paramsets: list[dict],
                   limits: Limits = DEFAULT_LIMITS) -> Executed:
-    from shapedsl.backends.reference import run_reference as _run
+    from shapedsl.backends.per_call import run_reference as _run
     res = _run(lib, name, frames, paramsets, limits)
     return Executed(res.parts, res.offsets, res.ok, "reference")
 

@@ -8,7 +8,8 @@ import time
 import pytest
 
 import shapedsl
-from shapedsl import CoordFrame, Limits, pyref
+from shapedsl import CoordFrame, Limits
+from shapedsl.runtime import pyref
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="rlimits and process groups")
 

@@ -36,8 +36,8 @@ from typing import Any, Callable, Optional
 
 from shapedsl import (CompileError, CoordFrame, InvalidOutputError, Limits, ResourceLimitError,
                       ShapeDSLError, UserCodeError, compile_library)
-from shapedsl import builtins as SB
-from shapedsl import pyref
+from shapedsl.runtime import builtins as SB
+from shapedsl.runtime import pyref
 
 HERE = Path(__file__).resolve().parent
 ROOT = HERE.parent.parent
@@ -670,7 +670,7 @@ def run_jobs(items: list[tuple[Any, Callable[[], Any]]], base: Path, jobs: int, 
 
 # ----------------------------------------------------------------------------- CPython reference
 def cpython_result(case: Case):
-    """Run the same source under CPython with shapedsl.pyref's definitions (for benign files)."""
+    """Run the same source under CPython with shapedsl.runtime.pyref's definitions (for benign files)."""
     ns = pyref.namespace()
     state = random.getstate()
     try:

@@ -122,7 +122,7 @@ def test_step_limit_counts_membership_and_range_step_once():
     from shapedsl import Limits
     import numpy as np
     from shapedsl.backends.grid import run_grid
-    from shapedsl.backends.reference import run_reference
+    from shapedsl.backends.per_call import run_reference
     import shapedsl
     src = library(f"out = []\nfor i in range(0, n, max(1, k)):\n    if i in (1, 2, 3, 4, 5):\n"
                   f"        out.append({PART.format(1.0)})\nreturn out", "n: int = 10, k: int = 1")

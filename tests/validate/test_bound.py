@@ -1,8 +1,8 @@
-"""Definite assignment (shapedsl.backends.bound): the locals a read may find unbound."""
+"""Definite assignment (shapedsl.analysis.bound): the locals a read may find unbound."""
 import pytest
 
 import shapedsl
-from shapedsl.backends.bound import maybe_unbound
+from shapedsl.analysis.bound import maybe_unbound
 
 
 def _unsafe(body: str, params: str = "a: int = 1") -> set:

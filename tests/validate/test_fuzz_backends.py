@@ -21,8 +21,8 @@ def test_fuzzed_function_agrees_on_every_path(seed):
 def test_fuzzed_functions_mostly_run_jitted():
     # the generator writes what LLMs write; the numba generator must translate most of it
     from shapedsl import compile_library
-    from shapedsl.backends.numba_exec import generate_source
-    from shapedsl.backends.numba_codegen import Unsupported
+    from shapedsl.backends.numba.executor import generate_source
+    from shapedsl.backends.numba.codegen import Unsupported
     ok = 0
     for seed in range(40):
         lib = compile_library(fuzzgen.program(seed), "<fuzz>")

@@ -1,4 +1,4 @@
-"""Issue 10 §4: the numba generator reads shapedsl.infer's types (infer_specialised, seeded with
+"""Issue 10 §4: the numba generator reads shapedsl.analysis.typeinfer's types (infer_specialised, seeded with
 the argument kinds it compiles for) instead of inferring its own.  Each case is decided by what
 infer says: change infer's answer and the generator's choice follows; a type that only infer
 tracks (a part's field keeps the int it was given, as in CPython) makes the jitted result exact
@@ -6,10 +6,11 @@ where the generator's own lattice said "float"."""
 import pytest
 
 import shapedsl
-import shapedsl.backends.numba_codegen as codegen
-from shapedsl.backends.numba_exec import generate_source
-from shapedsl.backends.numba_types import Unsupported
-from shapedsl.infer import FLOAT, FLOAT_FRAME, INT, NUMBER, Type, UNKNOWN, infer_specialised, list_of
+import shapedsl.backends.numba.codegen as codegen
+from shapedsl.backends.numba.executor import generate_source
+from shapedsl.backends.numba.types import Unsupported
+from shapedsl.analysis.typeinfer import (
+    FLOAT, FLOAT_FRAME, INT, NUMBER, Type, UNKNOWN, infer_specialised, list_of)
 
 from threeway import compare, library
 
@@ -40,7 +41,7 @@ def test_an_unknown_type_in_infer_declines_with_the_reason(monkeypatch):
     lib = _lib()
     generate_source(lib, "f", ("i",), lib.limits)          # infer: k is an int, so it translates
     _with_infer_saying(monkeypatch, "k", UNKNOWN)
-    with pytest.raises(Unsupported, match="shapedsl.infer cannot tell the type of 'k'"):
+    with pytest.raises(Unsupported, match="shapedsl.analysis.typeinfer cannot tell the type of 'k'"):
         generate_source(lib, "f", ("i",), lib.limits)
 
 

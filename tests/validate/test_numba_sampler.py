@@ -14,9 +14,9 @@ import numpy as np
 import pytest
 
 import shapedsl
-from shapedsl import pyref
-from shapedsl.backends.numba_sampler import compile_sampler, generate_sampler_source
-from shapedsl.backends.numba_types import Unsupported
+from shapedsl.runtime import pyref
+from shapedsl.backends.numba.sampler import compile_sampler, generate_sampler_source
+from shapedsl.backends.numba.types import Unsupported
 from shapedsl.values import FIELDS
 from tests.conftest import ROOT
 

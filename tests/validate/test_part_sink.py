@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import shapedsl
-from shapedsl.backends.numba_exec import compile_batch
-from shapedsl.backends.numba_sink import accumulator
+from shapedsl.backends.numba.executor import compile_batch
+from shapedsl.backends.numba.sink import accumulator
 
 from threeway import compare, library
 
