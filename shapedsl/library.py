@@ -11,7 +11,6 @@ reach the caller's objects, and every failure is a :class:`ShapeDSLError` subcla
 from __future__ import annotations
 
 import functools
-import math
 import os
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -22,21 +21,25 @@ import dataclasses
 from shapedsl.runtime import builtins as B
 from shapedsl.analysis import contract
 from shapedsl import ir
-from shapedsl.sandbox import tiers
-from shapedsl.diagnostics import (CompileError, Diagnostic, InvalidOutputError, ShapeDSLError, Span,
+from shapedsl.sandbox import client, tiers
+from shapedsl.diagnostics import (CompileError, Diagnostic, ShapeDSLError, Span,
                                   error)
 from shapedsl.frontend.docstring import DocString, parse_docstring
 from shapedsl.backends.compiled.runtime import CompiledRuntime
-from shapedsl.backends.compiled.callplan import DECLINED, make_plan, plain_parts
+from shapedsl.backends.compiled.callplan import DECLINED, make_plan
 from shapedsl.runtime.interp import Interpreter, ModuleState, UserFunction
 from shapedsl.analysis.typeinfer import infer_module
 from shapedsl.ir import T
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.frontend.lower import Lowerer, _Fatal, _Scope, blocks_loading, lower_module
 from shapedsl.frontend.parse import check_tree_shape, parse_source, parse_text
+from shapedsl.runtime.boundary import copy_in, copy_out, plain_parts, to_frame, validate_parts
+from shapedsl.runtime.programs import calls_from_trace
 from shapedsl.runtime.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
-from shapedsl.values import FIELDS, CoordFrame, Part
+from shapedsl.values import Part
+from shapedsl.batch import run_batch
+from shapedsl.sampling import sample
 
 NO_DEFAULT = object()
 _NO_PLAN = object()
@@ -97,112 +100,6 @@ class FunctionInfo:
     def is_stub(self) -> bool:
         """An interface declaration: the body is only `...` or `pass`."""
         return ir.is_stub(self.defn)
-
-
-def copy_in(value):
-    """Copy caller data into a run: lists and dicts are rebuilt; everything else is immutable."""
-    if isinstance(value, list):
-        return [copy_in(v) for v in value]
-    if isinstance(value, tuple):
-        return tuple(copy_in(v) for v in value)
-    if isinstance(value, dict):
-        return {copy_in(k): copy_in(v) for k, v in value.items()}
-    if isinstance(value, (CoordFrame, Part, int, float, str, bool, type(None))):
-        if isinstance(value, float) and not math.isfinite(value):
-            raise ShapeDSLError(f"argument {value!r} is not finite",
-                                [error("SD304", Span.unknown(), f"argument {value!r} is not finite")])
-        return value
-    if all(hasattr(value, k) for k in FIELDS):      # a CoordFrame-like object from another library
-        return to_frame(value)
-    raise ShapeDSLError(f"argument of type {type(value).__name__} cannot be passed to a shapedsl function")
-
-
-def copy_out(value, where: str, depth: int = 0):
-    """What a run returns to its caller: plain data only, never a live iterator that would
-    run user code outside the sandbox when consumed."""
-    if isinstance(value, (int, float, str, bool, type(None), CoordFrame, Part, range)):
-        return value
-    if depth > 100:
-        raise InvalidOutputError(f"{where} returned values nested too deep")
-    if isinstance(value, list):
-        return [copy_out(v, where, depth + 1) for v in value]
-    if isinstance(value, tuple):
-        return tuple(copy_out(v, where, depth + 1) for v in value)
-    if isinstance(value, dict):
-        return {copy_out(k, where, depth + 1): copy_out(v, where, depth + 1) for k, v in value.items()}
-    raise InvalidOutputError(f"{where} returned a {type(value).__name__}, which cannot leave the sandbox")
-
-
-_OUT_AS_IS = frozenset((int, float, str, bool, type(None), CoordFrame, Part))
-
-
-def to_frame(cf) -> CoordFrame:
-    if type(cf) is CoordFrame and all(type(v) in _NUMBER and -_INF < v < _INF for v in cf.as_tuple()):
-        return cf                 # immutable: the caller's frame itself is safe to pass in
-    if isinstance(cf, CoordFrame):
-        vals = cf.as_tuple()
-    elif isinstance(cf, (list, tuple)) and len(cf) == 6:
-        vals = tuple(cf)
-    elif all(hasattr(cf, k) for k in FIELDS):
-        vals = tuple(getattr(cf, k) for k in FIELDS)
-    else:
-        raise ShapeDSLError(f"expected a CoordFrame, got {type(cf).__name__}")
-    for k, v in zip(FIELDS, vals):
-        if type(v) not in (int, float) or not math.isfinite(v):
-            raise ShapeDSLError(f"CoordFrame.{k} must be a finite number, got {v!r}")
-    return CoordFrame(*vals)
-
-
-_INF = math.inf
-
-
-_NUMBER = (int, float)
-
-
-def validate_parts(result, where: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
-    """A function's output must be a list of finite, positive-size parts."""
-    if not isinstance(result, list):
-        raise InvalidOutputError(f"{where} returned {type(result).__name__}, not a list of parts", span)
-    if len(result) > limits.parts:
-        from shapedsl.diagnostics import ResourceLimitError
-        raise ResourceLimitError("parts", f"{where} returned {len(result)} parts (limit {limits.parts})", span)
-    if plain_parts(result, limits.parts):     # the common case, checked in one pass
-        return list(result)
-    for i, p in enumerate(result):
-        if not isinstance(p, Part):
-            raise InvalidOutputError(f"{where} returned a list whose item {i} is a {type(p).__name__}, not a Part", span)
-        if p.name is not None and not isinstance(p.name, str):
-            raise InvalidOutputError(f"{where}: part {i} has a name of type {type(p.name).__name__} (names are strings)", span)
-        label = f"part {i}" + (f" ('{p.name}')" if p.name else "")
-        for k, v in zip(FIELDS, p.as_tuple()):
-            if type(v) not in (int, float):
-                raise InvalidOutputError(f"{where}: {label} has {k} of type {type(v).__name__}", span)
-            if not math.isfinite(v):
-                raise InvalidOutputError(f"{where}: {label} has non-finite {k} = {v!r}", span)
-        for k in FIELDS[:3]:
-            v = getattr(p, k)
-            if v <= 0:
-                raise InvalidOutputError(f"{where}: {label} has {k} = {v!r} (sizes must be > 0)", span)
-    return list(result)
-
-
-def parts_to_wire(parts: list[Part]) -> list[list]:
-    """Validated parts as rows for the worker's JSON channel: the six fields keep their type
-    (JSON keeps 1 and 1.0 apart), then name and origin."""
-    return [list(p._state()) for p in parts]
-
-
-def parts_from_wire(rows, function: str, span: Span | None = None, limits: Limits = DEFAULT_LIMITS) -> list[Part]:
-    """The worker's rows back as Parts, checked as an in-process call's result is
-    (:func:`validate_parts`): a worker call and an in-process call return the same parts."""
-    if not isinstance(rows, list) or not all(isinstance(r, list) and len(r) == 8 for r in rows):
-        raise ShapeDSLError("the worker sent a malformed part")
-    parts = []
-    for r in rows:
-        if not (all(type(v) in _NUMBER for v in r[:6]) and all(v is None or isinstance(v, str) for v in r[6:])):
-            raise ShapeDSLError("the worker sent a malformed part")
-        parts.append(Part(*r[:6], name=r[6], origin=r[7]))
-    return validate_parts(parts, f"{function}()", span, limits)
 
 
 # ----------------------------------------------------------------- building modules
@@ -356,7 +253,6 @@ class Library:
             raise CompileError.from_diagnostics(list(self.functions[name].rejected))
         limits = limits or self.limits
         if name in self.python or limits.isolate:
-            from shapedsl.sandbox import client
             if self.functions[name].kind not in ("library", "sampler", "program"):
                 raise ShapeDSLError(f"{name}() runs in the worker process, which returns parts only")
             return client.call(tiers.PYTHON if name in self.python else tiers.SUBSET, self.source,
@@ -379,7 +275,6 @@ class Library:
                     **kwargs):
         """Like :meth:`call`, and also the library calls it made: ``(parts, calls)``, where
         ``calls`` is a tuple of :class:`shapedsl.sampling.Call` (outermost library calls only)."""
-        from shapedsl.sampling import calls_from_trace
         info = self.functions.get(name)
         if info is None or info.rejected:
             return self.call_raw(name)  # raises the "no function" or the contract error
@@ -418,7 +313,6 @@ class Library:
         x, y, z) with every parameter set (dicts; missing parameters take their defaults):
         a :class:`shapedsl.batch.Batch` of NumPy arrays (parts, offsets, ok) in frame-major
         order, equal to calling :meth:`call` on each, on the best available backend."""
-        from shapedsl.batch import run_batch
         return run_batch(self, name, frames, paramsets, limits, backend)
 
     def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None, backend: str = "auto"):
@@ -426,7 +320,6 @@ class Library:
         seeds ``seed, seed + 1, ...``; seeds whose run raises are skipped.  ``backend``: "auto",
         "numba" (the sampler jitted, CPython's random bit for bit) or "reference"; every backend
         yields the same programs (:class:`shapedsl.sampling.Samples`)."""
-        from shapedsl.sampling import sample
         return sample(self, n, seed=seed, sampler=sampler, frame=None if frame is None else to_frame(frame),
                       backend=backend)
 

@@ -2,77 +2,19 @@
 
 A sampler (``sample_shape(CF)``) calls library functions; each outermost call becomes one
 :class:`Call` (the function, its frame, every parameter value including defaults, and the parts
-it returned), and the sampler's own result is the shape.  ``Library.sample`` yields these.
+it returned), and the sampler's own result is the shape.  ``Library.sample`` yields these
+(values defined in :mod:`shapedsl.runtime.programs`, which the jitted sampler decodes into).
 """
 from __future__ import annotations
 
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Iterator, Optional
+from typing import Iterator, Optional
 
-from shapedsl.values import CoordFrame, Part
-
-if TYPE_CHECKING:  # pragma: no cover
-    from shapedsl.library import Library
+from shapedsl.diagnostics import ShapeDSLError
+from shapedsl.runtime.programs import Call, SampledProgram, _made, calls_from_trace  # noqa: F401  (the API names)
+from shapedsl.values import CoordFrame
 
 
-_PARTS_ONLY = frozenset((Part,))
-_new = object.__new__
-
-
-@dataclass(frozen=True)
-class Call:
-    """One call of a library function made by a sampler or program."""
-    function: str
-    frame: CoordFrame
-    params: dict            # parameter name -> value (defaults filled in), in signature order
-    parts: tuple            # the parts this call returned (Part values)
-
-
-@dataclass(frozen=True)
-class SampledProgram:
-    """One executed sampler run: the seed that reproduces it, the calls it made, its parts."""
-    seed: int
-    calls: tuple            # of Call, in execution order
-    parts: tuple            # the sampler's result (validated Part values)
-
-
-def _made(cls, **fields):
-    """A frozen dataclass instance with these fields, without its generated __init__ (which sets
-    each field through object.__setattr__): the same object, made in a third of the time."""
-    obj = _new(cls)
-    obj.__dict__.update(fields)
-    return obj
-
-
-def calls_from_trace(lib: "Library", trace: list) -> tuple:
-    """The interpreter's trace (function, bound arguments, result) as :class:`Call` values,
-    each copied out of the run as ``Library`` copies a result (``copy_out`` where a value is
-    not plain)."""
-    from shapedsl.library import _OUT_AS_IS, copy_out
-    calls = []
-    names = lib._trace_names     # function -> (frame name, parameter names)
-    for name, bound, result in trace:
-        if not _OUT_AS_IS.issuperset(map(type, bound.values())):
-            bound = copy_out(bound, f"{name}()")
-        if type(result) is list and _PARTS_ONLY.issuperset(map(type, result)):
-            parts = tuple(result)
-        else:
-            result = copy_out(result, f"{name}()")
-            parts = tuple(p for p in (result if isinstance(result, list) else ()) if isinstance(p, Part))
-        sig = names.get(name)
-        if sig is None:
-            info = lib.functions[name].signature
-            sig = names[name] = (info.frame_param.name if info.frame_param is not None else None,
-                                 tuple(p.name for p in info.shape_params))
-        frame_name, params_names = sig
-        call = _new(Call)               # a frozen dataclass, made without its __init__ (see _made)
-        call.__dict__.update(function=name, frame=bound.get(frame_name) if frame_name is not None else None,
-                             params={n: bound[n] for n in params_names if n in bound}, parts=parts)
-        calls.append(call)
-    return tuple(calls)
-
-
-def sample(lib: "Library", n: int, seed: int = 0, sampler: str = "sample_shape",
+def sample(lib, n: int, seed: int = 0, sampler: str = "sample_shape",
            frame: Optional[CoordFrame] = None, skip_errors: bool = True, backend: str = "auto") -> "Samples":
     """The ``n`` executed programs of ``sampler``, seeds ``seed, seed + 1, ...`` (see :class:`Samples`)."""
     return Samples(lib, n, seed, sampler, frame, skip_errors, backend)
@@ -96,8 +38,7 @@ class Samples:
 
     CHUNK = 2048                 # seeds per jitted call
 
-    def __init__(self, lib: "Library", n: int, seed: int, sampler: str, frame, skip_errors: bool, backend: str):
-        from shapedsl.diagnostics import ShapeDSLError
+    def __init__(self, lib, n: int, seed: int, sampler: str, frame, skip_errors: bool, backend: str):
         if backend not in ("auto", "numba", "reference"):
             raise ShapeDSLError(f"unknown sampling backend {backend!r} (auto, numba, reference)")
         self.lib, self.n, self.seed, self.sampler, self.skip_errors = lib, n, seed, sampler, skip_errors
@@ -136,7 +77,6 @@ class Samples:
             s = seeds[-1] + 1
 
     def _reference(self, s: int) -> Optional[SampledProgram]:
-        from shapedsl.diagnostics import ShapeDSLError
         try:
             parts, calls = self.lib.call_traced(self.sampler, self.frame, seed=s)
         except ShapeDSLError:
@@ -150,7 +90,7 @@ class Samples:
         if self.requested == "reference":
             self.reason = "the reference path was asked for"
             return None
-        from shapedsl.backends.numba.sampler import sampler_for
+        from shapedsl.backends.numba.sampler import sampler_for   # imports numba (the [fast] extra)
         executor, self.reason = sampler_for(self.lib, self.sampler, self.frame, self.n,
                                             force=self.requested == "numba")
         return executor

@@ -28,7 +28,7 @@ from dataclasses import dataclass, field
 from typing import Optional
 
 from shapedsl import ir
-from shapedsl.runtime.builtins import METHOD_NAMES
+from shapedsl.frontend.names import METHOD_NAMES
 from shapedsl.analysis.lattice import (
     MAX_UNION, Type, INT, FLOAT, BOOL, STR, NONE, PART, FRAME, RANGE, UNKNOWN, NEVER, NUMBER, MODULE,
     FUNCTION, FLOAT_FRAME, list_of, iter_of, from_annotation, join, join_all, is_numeric, element,

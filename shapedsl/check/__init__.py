@@ -181,7 +181,6 @@ def check_source(data: bytes | str, filename: str, probes: int = 8, limits: Limi
 
 def _run_program(lib: Library, info: FunctionInfo, fr: FunctionReport) -> list[Diagnostic]:
     """A shape program takes no arguments: run it once and report what goes wrong."""
-    from shapedsl.library import validate_parts
     fr.probes_run = 1
     try:
         validate_parts(lib.call_raw("program"), "program()", info.span)

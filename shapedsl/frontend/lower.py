@@ -12,7 +12,7 @@ from typing import Callable, Iterable, Optional
 
 from lark import Token, Tree
 
-from shapedsl.runtime import builtins as B
+from shapedsl.frontend import names as B
 from shapedsl import ir
 from shapedsl.diagnostics import CompileError, Diagnostic, Span, error
 from shapedsl.ir import Scope, T
@@ -243,7 +243,7 @@ class Lowerer(ExprLowerer):
         if module == "typing":
             return
         if module in ("math", "random"):
-            facade = B.MODULES[module]
+            members = B.MODULE_MEMBERS[module]
             for tok in names:
                 if str(tok) == "*":
                     raise self.err("SD201", st, f"'from {module} import *' is not allowed", "import the names you use")
@@ -251,7 +251,7 @@ class Lowerer(ExprLowerer):
                 base = str(ian.children[0])
                 if module == "random" and base in B.FORBIDDEN_RANDOM:
                     raise self.err("SD203", ian, f"'random.{base}' is not allowed ({B.FORBIDDEN_RANDOM[base]})")
-                if base not in facade.attrs:
+                if base not in members:
                     raise self.err("SD204", ian, f"'{module}.{base}' is not available")
                 bound = self.name_of(ian.children[1]) if ian.children[1] is not None else base
                 self.imports.append((bound, module, base))

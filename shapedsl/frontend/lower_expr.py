@@ -12,7 +12,7 @@ from dataclasses import dataclass, field
 
 from lark import Token, Tree
 
-from shapedsl.runtime import builtins as B
+from shapedsl.frontend import names as B
 from shapedsl import ir
 from shapedsl.diagnostics import Span, error, warning
 from shapedsl.ir import Scope, T
@@ -332,10 +332,10 @@ class ExprLowerer:
             return ir.Attribute(value, attr, self.span(node))     # the NameError comes first
         if isinstance(value, ir.Name) and value.scope is Scope.GLOBAL and value.id in self.facades:
             module = self.facades[value.id]
-            facade = B.MODULES[module]
+            members = B.MODULE_MEMBERS[module]
             if module == "random" and attr in B.FORBIDDEN_RANDOM:
                 raise self.err("SD203", attr_tok, f"'random.{attr}' is not allowed ({B.FORBIDDEN_RANDOM[attr]})")
-            if attr not in facade.attrs:
+            if attr not in members:
                 raise self.err("SD204", attr_tok, f"'{module}.{attr}' is not available")
             return ir.Attribute(value, attr, self.span(node))
         if attr in VALUE_ATTRS or (as_call and attr in B.METHOD_NAMES):

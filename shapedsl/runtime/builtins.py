@@ -13,8 +13,9 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from shapedsl.frontend import names
 from shapedsl.ops import LimitExceeded, bounded_round, check_int, check_size
-from shapedsl.values import CoordFrame, Part
+from shapedsl.values import FIELDS, CoordFrame, Part
 
 
 @dataclass(frozen=True)
@@ -233,11 +234,8 @@ def _print(rt, args, kwargs):
     return None
 
 
-_PART_ARGS = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
-
-
 def _bind_box(name, args, kwargs, extra=()):
-    allowed = _PART_ARGS + extra
+    allowed = FIELDS + extra
     if len(args) > len(allowed):
         raise TypeError(f"{name}() takes {len(allowed)} arguments but {len(args)} were given")
     bound = dict(zip(allowed, args))
@@ -247,7 +245,7 @@ def _bind_box(name, args, kwargs, extra=()):
         if k in bound:
             raise TypeError(f"{name}() got multiple values for argument '{k}'")
         bound[k] = v
-    missing = [k for k in _PART_ARGS if k not in bound]
+    missing = [k for k in FIELDS if k not in bound]
     if missing:
         raise TypeError(f"{name}() missing {len(missing)} required positional argument"
                         f"{'s' if len(missing) > 1 else ''}: " + ", ".join(f"'{m}'" for m in missing))
@@ -257,12 +255,12 @@ def _bind_box(name, args, kwargs, extra=()):
 def _part(rt, args, kwargs):
     bound = _bind_box("Part", args, kwargs, ("name",))
     rt.count_part()
-    return Part(*(bound[k] for k in _PART_ARGS), name=bound.get("name"), origin=rt.current_origin())
+    return Part(*(bound[k] for k in FIELDS), name=bound.get("name"), origin=rt.current_origin())
 
 
 def _frame(rt, args, kwargs):
     bound = _bind_box("CoordFrame", args, kwargs)
-    return CoordFrame(*(bound[k] for k in _PART_ARGS))
+    return CoordFrame(*(bound[k] for k in FIELDS))
 
 
 def _not_callable(name):
@@ -303,31 +301,8 @@ FUNCTIONS: dict[str, Builtin] = {b.name: b for b in (
     Builtin("Optional", _not_callable("Optional")),
 )}
 
-EXCEPTIONS = frozenset({
-    "ValueError", "TypeError", "IndexError", "KeyError", "ZeroDivisionError", "AssertionError",
-    "RuntimeError", "NotImplementedError", "ArithmeticError", "Exception", "OverflowError",
-    "AttributeError", "LookupError",
-})
-
-# Built-ins that exist in CPython but never in shapedsl, with why.
-FORBIDDEN = {
-    "eval": "runs arbitrary code", "exec": "runs arbitrary code", "compile": "runs arbitrary code",
-    "open": "opens files", "getattr": "reaches arbitrary attributes", "setattr": "writes attributes",
-    "delattr": "deletes attributes", "hasattr": "reaches arbitrary attributes",
-    "vars": "exposes namespaces", "globals": "exposes namespaces", "locals": "exposes namespaces",
-    "dir": "exposes namespaces", "input": "reads input", "breakpoint": "starts a debugger",
-    "__import__": "imports modules", "type": "exposes classes (use isinstance)",
-    "object": "exposes classes", "super": "classes are not supported", "memoryview": "raw memory",
-    "help": "interactive", "exit": "stops the process", "quit": "stops the process",
-    "id": "exposes addresses", "hash": "salted per process", "iter": "not supported",
-    "next": "not supported", "callable": "not supported", "format": "use an f-string",
-    "classmethod": "classes are not supported", "staticmethod": "classes are not supported",
-    "property": "classes are not supported", "set": "sets are not supported",
-    "frozenset": "sets are not supported", "bytes": "bytes are not supported",
-    "bytearray": "bytes are not supported", "chr": "not supported", "ord": "not supported",
-    "map": "use a list comprehension", "filter": "use a list comprehension",
-    "pow": "use ** or math.pow", "divmod": "use // and %", "slice": "use a[i:j]",
-}
+EXCEPTIONS = names.EXCEPTIONS
+FORBIDDEN = names.FORBIDDEN
 
 
 # ----------------------------------------------------------------- math and random
@@ -343,18 +318,12 @@ def _math_fsum(rt, args, kwargs):
     return math.fsum(iterate(rt, args[0]) if args else ())
 
 
-_MATH_FLOAT_FUNCS = ("sqrt", "sin", "cos", "tan", "asin", "acos", "atan", "atan2", "sinh", "cosh",
-                     "tanh", "exp", "log", "log10", "log2", "log1p", "expm1", "pow", "fabs", "hypot",
-                     "radians", "degrees", "copysign", "fmod", "isclose", "isfinite", "isinf",
-                     "isnan", "remainder")
-_MATH_INT_FUNCS = ("floor", "ceil", "trunc")
-
 MATH = Facade("math", {
     **{n: _direct(f"math.{n}", getattr(math, n), allowed=("rel_tol", "abs_tol") if n == "isclose" else (),
-                  label=n) for n in _MATH_FLOAT_FUNCS},
-    **{n: Builtin(f"math.{n}", _math_int(getattr(math, n))) for n in _MATH_INT_FUNCS},
+                  label=n) for n in names.MATH_FLOAT_FUNCTIONS},
+    **{n: Builtin(f"math.{n}", _math_int(getattr(math, n))) for n in names.MATH_INT_FUNCTIONS},
     "fsum": Builtin("math.fsum", _math_fsum),
-    "pi": math.pi, "e": math.e, "tau": math.tau, "inf": math.inf, "nan": math.nan,
+    **{n: getattr(math, n) for n in names.MATH_CONSTANTS},
 })
 
 
@@ -375,13 +344,8 @@ def _rng_method(name, sized=False):
     return impl
 
 
-_RANDOM_FUNCS = ("random", "uniform", "randint", "randrange", "choice", "choices", "shuffle",
-                 "sample", "gauss", "normalvariate", "triangular", "betavariate", "expovariate",
-                 "lognormvariate")
-RANDOM = Facade("random", {n: Builtin(f"random.{n}", _rng_method(n)) for n in _RANDOM_FUNCS})
-FORBIDDEN_RANDOM = {"seed": "each sampler call is seeded by the caller",
-                    "getstate": "generator state is private", "setstate": "generator state is private",
-                    "getrandbits": "not supported", "SystemRandom": "not supported", "Random": "not supported"}
+RANDOM = Facade("random", {n: Builtin(f"random.{n}", _rng_method(n)) for n in names.RANDOM_FUNCTIONS})
+FORBIDDEN_RANDOM = names.FORBIDDEN_RANDOM
 
 MODULES = {"math": MATH, "random": RANDOM}
 
@@ -457,10 +421,8 @@ def _m_charged(name):
     return impl
 
 
-_STR_PLAIN = ("lower", "upper", "strip", "lstrip", "rstrip", "startswith", "endswith", "title",
-              "capitalize", "isdigit", "isalpha", "find", "count", "index")
 METHODS: dict[type, dict[str, Callable]] = {
-    str: {**{n: _m_charged(n) for n in _STR_PLAIN}, "replace": _m_replace, "join": _m_join,
+    str: {**{n: _m_charged(n) for n in names.STR_PLAIN_METHODS}, "replace": _m_replace, "join": _m_join,
           "split": _m_charged("split"), "rsplit": _m_charged("rsplit")},
     list: {"append": _m_grow("append"), "extend": _m_grow("extend"), "insert": _m_grow("insert"),
            "pop": _m_call("pop"), "index": _m_charged("index"), "count": _m_charged("count"),
@@ -471,4 +433,20 @@ METHODS: dict[type, dict[str, Callable]] = {
            "items": _m_call("items"), "copy": _m_charged("copy"), "pop": _m_keyed("pop"),
            "clear": _m_call("clear")},
 }
-METHOD_NAMES = frozenset(n for table in METHODS.values() for n in table)
+METHOD_NAMES = names.METHOD_NAMES
+
+
+def _check_vocabulary() -> None:
+    """The tables here implement exactly the names the front end knows
+    (:mod:`shapedsl.frontend.names`): a name added on one side only fails at import."""
+    pairs = [("built-in functions", set(FUNCTIONS), names.FUNCTIONS)]
+    pairs += [(f"{m} members", set(MODULES[m].attrs), names.MODULE_MEMBERS[m]) for m in MODULES]
+    pairs += [(f"{t.__name__} methods", set(METHODS[t]), names.METHODS[t.__name__]) for t in METHODS]
+    pairs.append(("modules", set(MODULES), set(names.IMPORTABLE) - {"typing"}))
+    for what, implemented, known in pairs:
+        if implemented != set(known):
+            raise RuntimeError(f"shapedsl.runtime.builtins and shapedsl.frontend.names disagree on {what}: "
+                               f"{sorted(set(implemented) ^ set(known))}")
+
+
+_check_vocabulary()

@@ -15,6 +15,7 @@ from typing import Optional
 from shapedsl.diagnostics import (InvalidOutputError, ResourceLimitError, ShapeDSLError, Span,
                                   UserCodeError)
 from shapedsl.limits import DEFAULT_LIMITS, Limits
+from shapedsl.runtime.boundary import parts_from_wire
 
 MAX_ANSWER = 8 * 1024 * 1024
 STARTUP_S = 60.0          # interpreter start + imports of a fresh worker
@@ -124,7 +125,6 @@ def call(mode: str, source: str, filename: str, function: str, args: list, kwarg
            "limits": {k: getattr(limits, k) for k in limits.__dataclass_fields__}}
     ans = worker.request(req, limits.timeout_s)
     if ans.get("ok"):
-        from shapedsl.library import parts_from_wire
         return parts_from_wire(ans.get("parts"), function, limits=limits)
     kind = ans.get("kind")
     msg = str(ans.get("message", ""))[:2000]

@@ -32,6 +32,7 @@ from RestrictedPython.Eval import default_guarded_getitem, default_guarded_getit
 from RestrictedPython.Guards import guarded_iter_unpack_sequence, guarded_unpack_sequence, safer_getattr
 
 from shapedsl.runtime import builtins as B
+from shapedsl.frontend import names
 from shapedsl.runtime import pyref
 from shapedsl.ops import bounded_round
 
@@ -121,7 +122,7 @@ def _deepest_line(source: str) -> int:
 
 # the same names as the subset's facades (one whitelist, in shapedsl.runtime.builtins)
 _MATH_NAMES = tuple(B.MATH.attrs)
-_RANDOM_NAMES = B._RANDOM_FUNCS
+_RANDOM_NAMES = names.RANDOM_FUNCTIONS
 
 
 class _Facade(types.SimpleNamespace):

@@ -9,14 +9,19 @@ import json
 import sys
 import traceback
 
+from shapedsl.diagnostics import InvalidOutputError, ResourceLimitError, ShapeDSLError, UserCodeError
+from shapedsl.library import compile_library
+from shapedsl.limits import Limits
+from shapedsl.runtime.boundary import parts_to_wire, validate_parts
+from shapedsl.sandbox.restricted import compile_source, run_function
+from shapedsl.values import FIELDS, CoordFrame, Part
+
 MAX_ANSWER = 8 * 1024 * 1024
 
 
 def _parts(result, function: str) -> list:
     """The RestrictedPython tier's result (CPython Part objects) as shapedsl Parts, checked and
-    sent exactly as an in-process call's (library.validate_parts, library.parts_to_wire)."""
-    from shapedsl.library import parts_to_wire, validate_parts
-    from shapedsl.values import FIELDS, Part
+    sent exactly as an in-process call's (shapedsl.runtime.boundary)."""
     if isinstance(result, list):
         result = [Part(*(getattr(p, k) for k in FIELDS), name=getattr(p, "name", None), origin=function)
                   if all(hasattr(p, k) for k in FIELDS) else p for p in result]
@@ -39,7 +44,6 @@ def handle(req: dict) -> dict:
     key = hashlib.sha256((mode + "\0" + filename + "\0" + source).encode()).hexdigest()
     try:
         if mode == "python":
-            from shapedsl.sandbox.restricted import compile_source, run_function
             code = _CODE.get(key)
             if code is None:
                 res = compile_source(source, filename)
@@ -47,14 +51,11 @@ def handle(req: dict) -> dict:
                     return {"ok": False, "kind": "compile", "message": "; ".join(res.errors)[:2000]}
                 code = _CODE[key] = res.code
             return {"ok": True, "parts": _parts(run_function(code, req["function"], args, kwargs, seed), req["function"])}
-        import shapedsl
-        from shapedsl.limits import Limits
         lib = _CODE.get(key)
         if lib is None:
-            lib = _CODE[key] = shapedsl.compile_library(source, filename, search_dirs=tuple(req.get("search_dirs", ())))
-        frame_args = [shapedsl.CoordFrame(*a["frame"]) if isinstance(a, dict) and set(a) == {"frame"} else a for a in args]
+            lib = _CODE[key] = compile_library(source, filename, search_dirs=tuple(req.get("search_dirs", ())))
+        frame_args = [CoordFrame(*a["frame"]) if isinstance(a, dict) and set(a) == {"frame"} else a for a in args]
         limits = Limits(**{k: v for k, v in req.get("limits", {}).items() if k != "isolate"})
-        from shapedsl.library import parts_to_wire
         parts = lib.call(req["function"], *frame_args, seed=seed, limits=limits, **kwargs)
         return {"ok": True, "parts": parts_to_wire(parts)}
     except MemoryError:
@@ -62,7 +63,6 @@ def handle(req: dict) -> dict:
     except RecursionError:
         return {"ok": False, "kind": "limit", "resource": "call_depth", "message": "recursion too deep"}
     except Exception as exc:  # noqa: BLE001 - user code raised; report it as data
-        from shapedsl.diagnostics import InvalidOutputError, ResourceLimitError, ShapeDSLError, UserCodeError
         if isinstance(exc, InvalidOutputError):
             return {"ok": False, "kind": "invalid", "message": str(exc)[:2000]}
         if isinstance(exc, UserCodeError):
@@ -82,9 +82,7 @@ def main() -> None:
     sys.stdout = sys.stderr = open("/dev/null", "w")   # user code cannot write to the channel
     # start-up before "ready" (a call's deadline excludes it): imports, the parser's tables and
     # the prelude are built once here, not inside the first call
-    import shapedsl
-    import shapedsl.sandbox.restricted  # noqa: F401
-    shapedsl.compile_library("X = 1\n", "<warm-up>")
+    compile_library("X = 1\n", "<warm-up>")
     out.write("ready\n")
     out.flush()
     for line in sys.stdin:

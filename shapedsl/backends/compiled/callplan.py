@@ -19,7 +19,7 @@ from shapedsl.backends.compiled.runtime import CompiledRuntime, compiled_entry
 from shapedsl.runtime.interp import GUARDED
 from shapedsl.ir import T
 from shapedsl.limits import Limits
-from shapedsl.values import CoordFrame, Part
+from shapedsl.values import CoordFrame
 
 _INF = float("inf")
 _MISSING = object()
@@ -155,23 +155,3 @@ def make_plan(lib, name: str) -> Optional[CallPlan]:
     return CallPlan(info, lib.state.globals[name])
 
 
-def plain_parts(result, limit: int, _type=type, _Part=Part, _float=float, _str=str, _list=list) -> bool:
-    """Whether a run's result is a list of at most ``limit`` parts whose fields are floats, sizes
-    positive, all finite, names None or a str: a subset of what ``validate_parts`` accepts (int
-    fields, or floats whose sum overflows, take its general loop), checked fast."""
-    if _type(result) is not _list or len(result) > limit:
-        return False
-    for p in result:
-        if _type(p) is not _Part:
-            return False
-        if p._valid is True:         # made by the compiled path and proved so (_new_part with floats=True)
-            continue
-        w, h, d, x, y, z = p.width, p.height, p.depth, p.x_pos, p.y_pos, p.z_pos
-        if not (_type(w) is _float and _type(h) is _float and _type(d) is _float and _type(x) is _float
-                and _type(y) is _float and _type(z) is _float and w > 0.0 and h > 0.0 and d > 0.0
-                and -_INF < w + h + d + x + y + z < _INF):
-            return False
-        n = p.name
-        if n is not None and _type(n) is not _str:
-            return False
-    return True

@@ -8,6 +8,7 @@ from __future__ import annotations
 
 
 from shapedsl.runtime import builtins as B
+from shapedsl.frontend import names
 from shapedsl import ir
 from shapedsl import steps as STEPS
 from shapedsl.runtime.interp import UserFunction, _Raised, bind_args
@@ -37,7 +38,7 @@ _RANDOM_DIRECT = frozenset(f"random.{n}" for n in ("random", "uniform", "randint
 
 
 # direct built-ins whose result is always a float (or they raise)
-_FLOAT_RESULT = frozenset({"float"} | {f"math.{n}" for n in B._MATH_FLOAT_FUNCS
+_FLOAT_RESULT = frozenset({"float"} | {f"math.{n}" for n in names.MATH_FLOAT_FUNCTIONS
                                         if n not in ("isclose", "isfinite", "isinf", "isnan")})
 # random functions whose result is always a float
 _RANDOM_FLOAT = frozenset(f"random.{n}" for n in ("random", "uniform", "gauss", "normalvariate", "triangular",

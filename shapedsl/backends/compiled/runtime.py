@@ -17,7 +17,7 @@ from shapedsl.runtime.interp import (
     _PY_ERRORS, _UNSEEDED, Interpreter, ModuleState, UserFunction, _pyerr, _Raised, bind_args, unbound_error)
 from shapedsl.limits import Limits
 from shapedsl.ops import LimitExceeded, apply, check_int, check_size
-from shapedsl.values import CoordFrame, Part, _Box
+from shapedsl.values import CoordFrame, Part, _new_frame, _new_part  # noqa: F401  (generated code calls them)
 
 
 class _Unbound:
@@ -30,42 +30,6 @@ class _Unbound:
 
 _U = _Unbound()
 _new = object.__new__
-_SET = tuple(_Box.__dict__[k].__set__ for k in ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))
-_SET_NAME, _SET_ORIGIN, _SET_VALID = (Part.__dict__[k].__set__ for k in ("name", "origin", "_valid"))
-_INF = float("inf")
-
-
-def _new_part(w, h, d, x, y, z, name, origin, floats=False, _new=_new, _Part=Part, _sw=_SET[0], _sh=_SET[1],
-              _sd=_SET[2], _sx=_SET[3], _sy=_SET[4], _sz=_SET[5], _sn=_SET_NAME, _so=_SET_ORIGIN,
-              _sv=_SET_VALID, _INF=_INF) -> Part:
-    """``Part(w, h, d, x, y, z, name=name, origin=origin)``, without the generic __init__ (the
-    slot setters bound as defaults: a part costs about a microsecond, most of it these calls).
-    ``floats``: the generated code knows the six fields are floats and the name None or a str;
-    the part is then marked valid when its sizes are positive and all is finite, so
-    ``plain_parts`` need not look at it again."""
-    p = _new(_Part)
-    _sw(p, w)
-    _sh(p, h)
-    _sd(p, d)
-    _sx(p, x)
-    _sy(p, y)
-    _sz(p, z)
-    _sn(p, name)
-    _so(p, origin)
-    _sv(p, True if floats and w > 0.0 and h > 0.0 and d > 0.0 and -_INF < w + h + d + x + y + z < _INF else None)
-    return p
-
-
-def _new_frame(w, h, d, x, y, z, _new=_new, _CF=CoordFrame, _sw=_SET[0], _sh=_SET[1], _sd=_SET[2],
-               _sx=_SET[3], _sy=_SET[4], _sz=_SET[5]) -> CoordFrame:
-    f = _new(_CF)
-    _sw(f, w)
-    _sh(f, h)
-    _sd(f, d)
-    _sx(f, x)
-    _sy(f, y)
-    _sz(f, z)
-    return f
 
 
 class _Closure(UserFunction):

@@ -8,7 +8,7 @@ modules are cached, and returns a :class:`SamplerExecutor`.  Its ``sample_batch`
 the generator as ``random.seed(seed)`` for each run, runs the sampler on that run's frame and
 returns flat arrays: per run a status (1 ok, 0 failed, 2 only the interpreter can decide) and
 offsets into the result parts and the call record.  :meth:`SamplerExecutor.run` decodes them
-into :class:`shapedsl.sampling.SampledProgram` values equal to the interpreter's: the same
+into :class:`shapedsl.runtime.programs.SampledProgram` values equal to the interpreter's: the same
 calls (function, frame, every parameter with its Python type), the same parts (fields with
 their Python types, name, origin), and the result sharing its ``Part`` objects with the calls
 that returned them.  A run that did not succeed here is left to the caller (``None``), which
@@ -25,9 +25,9 @@ import numpy as np
 from shapedsl.backends.numba.codegen import Module, Unsupported
 from shapedsl.backends.numba.executor import _HEADER, cached_path, load_generated
 from shapedsl.backends.numba.random_calls import HEADER as RANDOM_HEADER
-from shapedsl.backends.compiled.runtime import _new_frame, _new_part
 from shapedsl.limits import DEFAULT_LIMITS, Limits
-from shapedsl.sampling import Call, SampledProgram, _made
+from shapedsl.runtime.programs import Call, SampledProgram, _made
+from shapedsl.values import _new_frame, _new_part
 
 _ENTRY = """
 
@@ -297,8 +297,7 @@ def sampler_for(lib, sampler: str, frame, n: int, force: bool = False):
     programs on ``frame``, else ``(None, reason)``.  Unless ``force``, the cost model decides
     (``cost.sampler_worth_compiling``: a module already in the on-disk cache is cheap)."""
     from shapedsl.backends import cost
-    from shapedsl.library import Library
-    info = lib.functions.get(sampler) if isinstance(lib, Library) else None
+    info = lib.functions.get(sampler)
     limits = lib.limits
     if info is None or info.rejected:
         return None, f"{sampler} is not a function of this library that can run"
