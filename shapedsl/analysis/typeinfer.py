@@ -295,12 +295,7 @@ class _FunctionInference:
         if isinstance(e, ir.Const):
             return _const(e.value)
         if isinstance(e, ir.Name):
-            if e.scope is ir.Scope.LOCAL:
-                env = self.env.up(e.depth)
-                return env.vars.get(e.id, NEVER if not self.final else UNKNOWN) if env is not None else UNKNOWN
-            if e.scope is ir.Scope.GLOBAL:
-                return self.ctx.global_type(e.id)
-            return Type("function", (e.id,))
+            return self._name(e)
         if isinstance(e, ir.BinOp):
             left, right = self.expr(e.left), self.expr(e.right)
             if e.op is Op.POW and left in (INT, BOOL) and isinstance(e.right, ir.Const) \
@@ -308,12 +303,7 @@ class _FunctionInference:
                 return INT                     # int ** a non-negative int is an int
             return self.binop(e.op, left, right)
         if isinstance(e, ir.UnaryOp):
-            t = self.expr(e.operand)
-            if e.op is Op.NOT:
-                return BOOL
-            if t == NEVER:
-                return NEVER
-            return INT if t == BOOL else (t if is_numeric(t) else UNKNOWN)
+            return self._unary(e)
         if isinstance(e, ir.Compare):
             self.expr(e.left)
             for c in e.comparators:
@@ -327,17 +317,7 @@ class _FunctionInference:
         if isinstance(e, ir.Call):
             return self.call(e)
         if isinstance(e, ir.Attribute):
-            t = self.expr(e.value)
-            if t == NEVER:
-                return NEVER
-            if t == MODULE and isinstance(e.value, ir.Name) and e.value.id in self.ctx.imports:
-                return facade_attr(self.ctx.imports[e.value.id][0], e.attr)
-            fields = field_type(t)
-            if fields is not None:
-                if e.attr in ("dimensions", "position"):
-                    return Type("tuple", (fields,) * 3)
-                return STR if e.attr == "name" else fields
-            return Type("method", (t, e.attr)) if e.attr in METHOD_NAMES else UNKNOWN
+            return self._attribute(e)
         if isinstance(e, ir.Subscript):
             t, i = self.expr(e.value), self.expr(e.index)
             return self.subscript(t, i, e.index)
@@ -360,6 +340,35 @@ class _FunctionInference:
                     self.expr(part.value)
             return STR
         return UNKNOWN
+
+    def _name(self, e: ir.Name) -> Type:
+        if e.scope is ir.Scope.LOCAL:
+            env = self.env.up(e.depth)
+            return env.vars.get(e.id, NEVER if not self.final else UNKNOWN) if env is not None else UNKNOWN
+        if e.scope is ir.Scope.GLOBAL:
+            return self.ctx.global_type(e.id)
+        return Type("function", (e.id,))
+
+    def _unary(self, e: ir.UnaryOp) -> Type:
+        t = self.expr(e.operand)
+        if e.op is Op.NOT:
+            return BOOL
+        if t == NEVER:
+            return NEVER
+        return INT if t == BOOL else (t if is_numeric(t) else UNKNOWN)
+
+    def _attribute(self, e: ir.Attribute) -> Type:
+        t = self.expr(e.value)
+        if t == NEVER:
+            return NEVER
+        if t == MODULE and isinstance(e.value, ir.Name) and e.value.id in self.ctx.imports:
+            return facade_attr(self.ctx.imports[e.value.id][0], e.attr)
+        fields = field_type(t)
+        if fields is not None:
+            if e.attr in ("dimensions", "position"):
+                return Type("tuple", (fields,) * 3)
+            return STR if e.attr == "name" else fields
+        return Type("method", (t, e.attr)) if e.attr in METHOD_NAMES else UNKNOWN
 
     def subscript(self, t: Type, i: Type, index) -> Type:
         if t == NEVER:

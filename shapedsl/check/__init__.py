@@ -25,6 +25,7 @@ from shapedsl.ir import T
 from shapedsl.library import (FunctionInfo, Library, ParamInfo, apply_python_tier, build_module, read_file,
                               search_dirs_for)
 from shapedsl.frontend.lower import blocks_loading
+from shapedsl.runtime.boundary import validate_parts
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.values import CoordFrame, Part, bounding_frame
 

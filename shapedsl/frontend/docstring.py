@@ -92,6 +92,23 @@ def split_top_level(text: str) -> list[str]:
     return [s.strip() for s in out if s.strip()]
 
 
+def _parameter_line(raw: str, lineno: int, indent: int, params: dict, last_param: Optional[str]) -> Optional[str]:
+    """A line of the Parameters section: a new parameter (``name (type): text``, a bullet, or
+    a line at the parameters' indentation), or more text of the last one.  The parameter the
+    next line continues."""
+    pm = _PARAM.match(raw)
+    if pm and not _VALID.match(raw.strip()) and (
+            pm.group(2) is not None or re.match(rf"^\s*{_BULLET}\S", raw) and raw.strip()[:1] in "-*•+0123456789("
+            or len(raw) - len(raw.lstrip()) <= indent):
+        pname = pm.group(1)
+        params[pname] = ParamDoc(pname, (pm.group(2) or "").strip(), pm.group(3).strip(), lineno)
+        return pname
+    if raw.strip() and last_param is not None:
+        p = params[last_param]
+        params[last_param] = ParamDoc(p.name, p.type_text, (p.text + " " + raw.strip()).strip(), p.line)
+    return last_param
+
+
 def parse_docstring(doc: str, first_line: int) -> DocString:
     """Parse ``doc`` (the decoded doc-string whose opening quote is on ``first_line``).
 
@@ -133,16 +150,7 @@ def parse_docstring(doc: str, first_line: int) -> DocString:
                 valid = [(t, lineno) for t in valid]
             continue
         if section == "parameters":
-            pm = _PARAM.match(raw)
-            if pm and not _VALID.match(raw.strip()) and (
-                    pm.group(2) is not None or re.match(rf"^\s*{_BULLET}\S", raw) and raw.strip()[:1] in "-*•+0123456789("
-                    or len(raw) - len(raw.lstrip()) <= indent):
-                pname = pm.group(1)
-                params[pname] = ParamDoc(pname, (pm.group(2) or "").strip(), pm.group(3).strip(), lineno)
-                last_param = pname
-            elif raw.strip() and last_param is not None:
-                p = params[last_param]
-                params[last_param] = ParamDoc(p.name, p.type_text, (p.text + " " + raw.strip()).strip(), p.line)
+            last_param = _parameter_line(raw, lineno, indent, params, last_param)
         elif section in texts and raw.strip():
             texts[section].append(raw.strip())
     params = {n: _analyse(p) for n, p in params.items()}

@@ -57,26 +57,8 @@ class _Scan:
                     j += 1
                 blank = j >= n or text[j] in "#\n"
                 if not stack and not continued and not blank:
-                    ws = text[i:j].rsplit("\f", 1)[-1]     # a form feed resets the column (CPython)
-                    c8 = len(ws.expandtabs(8))
-                    c1 = len(ws)
-                    top8, top1 = indents[-1]
-                    if c8 > 0 and line_no_statement_yet and self.first_indented is None:
-                        self.first_indented = line      # CPython: unexpected indent
+                    self._indentation(text[i:j], line, indents, line_no_statement_yet)
                     line_no_statement_yet = False
-                    if c8 > top8:
-                        if c1 <= top1 and self.tab_error is None:
-                            self.tab_error = line
-                        indents.append((c8, c1))
-                        if len(indents) - 1 > self.indent_levels:
-                            self.indent_levels = len(indents) - 1
-                            if self.indent_levels > 100 and self.deep_indent_line is None:
-                                self.deep_indent_line = line
-                    else:
-                        while len(indents) > 1 and c8 < indents[-1][0]:
-                            indents.pop()
-                        if c8 == indents[-1][0] and c1 != indents[-1][1] and self.tab_error is None:
-                            self.tab_error = line
                 continued = False
                 col += j - i
                 i = j
@@ -107,6 +89,29 @@ class _Scan:
             i += 1
             col += 1
         self.unclosed = stack
+
+    def _indentation(self, ws: str, line: int, indents: list, first_statement: bool) -> None:
+        """A logical line's leading white space ``ws``: push or pop the indentation stack
+        (columns with tabs as 8 and as 1, as CPython compares them), noting inconsistent tabs,
+        an indented first statement and indentation past 100 levels."""
+        ws = ws.rsplit("\f", 1)[-1]     # a form feed resets the column (CPython)
+        c8, c1 = len(ws.expandtabs(8)), len(ws)
+        top8, top1 = indents[-1]
+        if c8 > 0 and first_statement and self.first_indented is None:
+            self.first_indented = line      # CPython: unexpected indent
+        if c8 > top8:
+            if c1 <= top1 and self.tab_error is None:
+                self.tab_error = line
+            indents.append((c8, c1))
+            if len(indents) - 1 > self.indent_levels:
+                self.indent_levels = len(indents) - 1
+                if self.indent_levels > 100 and self.deep_indent_line is None:
+                    self.deep_indent_line = line
+            return
+        while len(indents) > 1 and c8 < indents[-1][0]:
+            indents.pop()
+        if c8 == indents[-1][0] and c1 != indents[-1][1] and self.tab_error is None:
+            self.tab_error = line
 
     @staticmethod
     def _skip_string(text: str, i: int, line: int, col: int):

@@ -52,45 +52,64 @@ def _advance(line: int, col: int, text: str) -> tuple[int, int]:
 
 def split_fstring(token: str, line: int, col: int):
     """Yield str (decoded literal text) and :class:`Field` items of an f-string token."""
-    prefix, quote, body = split_prefix(token)
-    pos_line, pos_col = _advance(line, col, token[: len(prefix) + len(quote)])
-    i, n, literal = 0, len(body), []
-    out: list = []
-    raw = "r" in prefix
-    while i < n:
-        ch = body[i]
-        if ch == "\\" and not raw and i + 1 < n:
-            # an escape: copy it whole; \N{NAME} braces are not a field
-            if body[i + 1] == "N" and body[i + 2: i + 3] == "{":
-                end = body.find("}", i + 3)
-                if end < 0:
-                    l, c = _advance(pos_line, pos_col, body[:i])
-                    raise LiteralError("malformed \\N character escape", l, c)
-                literal.append(body[i: end + 1])
-                i = end + 1
-            else:
-                literal.append(body[i: i + 2])
+    return _FStringSplitter(token, line, col).split()
+
+
+class _FStringSplitter:
+    """One f-string token split into literal text and fields, left to right."""
+
+    def __init__(self, token: str, line: int, col: int):
+        self.prefix, self.quote, self.body = split_prefix(token)
+        self.line, self.col = _advance(line, col, token[: len(self.prefix) + len(self.quote)])
+        self.raw = "r" in self.prefix
+
+    def at(self, i: int):
+        """The (line, column) of body offset ``i``."""
+        return _advance(self.line, self.col, self.body[:i])
+
+    def split(self) -> list:
+        body, n = self.body, len(self.body)
+        i, literal, out = 0, [], []
+        while i < n:
+            ch = body[i]
+            if ch == "\\" and not self.raw and i + 1 < n:
+                i = self._escape(i, literal)
+            elif ch in "{}" and body[i + 1: i + 2] == ch:
+                literal.append(ch * 2)
                 i += 2
-            continue
-        if ch == "{" and body[i + 1: i + 2] == "{":
-            literal.append("{{")
-            i += 2
-            continue
-        if ch == "}" and body[i + 1: i + 2] == "}":
-            literal.append("}}")
-            i += 2
-            continue
-        if ch == "}":
-            l, c = _advance(pos_line, pos_col, body[:i])
-            raise LiteralError("single '}' is not allowed in an f-string", l, c)
-        if ch != "{":
-            literal.append(ch)
-            i += 1
-            continue
+            elif ch == "}":
+                raise LiteralError("single '}' is not allowed in an f-string", *self.at(i))
+            elif ch != "{":
+                literal.append(ch)
+                i += 1
+            else:
+                if literal:
+                    out.append(self._text(literal))
+                    literal = []
+                field, i = self._field(i + 1)
+                out.append(field)
         if literal:
-            out.append(decode_segment(prefix, quote, "".join(literal).replace("{{", "{").replace("}}", "}")))
-            literal = []
-        start = i + 1
+            out.append(self._text(literal))
+        return out
+
+    def _text(self, literal: list) -> str:
+        return decode_segment(self.prefix, self.quote, "".join(literal).replace("{{", "{").replace("}}", "}"))
+
+    def _escape(self, i: int, literal: list) -> int:
+        """Copy the escape at ``i`` whole (\\N{NAME}'s braces are not a field); the offset after it."""
+        body = self.body
+        if body[i + 1] == "N" and body[i + 2: i + 3] == "{":
+            end = body.find("}", i + 3)
+            if end < 0:
+                raise LiteralError("malformed \\N character escape", *self.at(i))
+            literal.append(body[i: end + 1])
+            return end + 1
+        literal.append(body[i: i + 2])
+        return i + 2
+
+    def _expression_end(self, start: int) -> int:
+        """Where the field's expression starting at ``start`` ends (at ``!``, ``:`` or ``}``)."""
+        body, n = self.body, len(self.body)
         depth, j, in_str = 0, start, None
         while j < n:
             c = body[j]
@@ -108,33 +127,37 @@ def split_fstring(token: str, line: int, col: int):
             elif depth == 0 and (c == ":" or (c == "!" and body[j + 1: j + 2] != "=")):
                 break
             j += 1
-        expr_line, expr_col = _advance(pos_line, pos_col, body[:start])
+        return j
+
+    def _field(self, start: int):
+        """The field whose expression starts at ``start``, and the offset after its ``}``."""
+        body, n = self.body, len(self.body)
+        where = self.at(start)
+        j = self._expression_end(start)
         if j >= n:
-            raise LiteralError("f-string: expecting '}'", expr_line, expr_col)
+            raise LiteralError("f-string: expecting '}'", *where)
         expr = body[start:j]
         conversion, spec = "", ""
         if body[j] == "!":
             conversion = body[j + 1: j + 2]
             j += 2
             if conversion not in ("r", "s", "a"):
-                raise LiteralError("f-string: invalid conversion character", expr_line, expr_col)
+                raise LiteralError("f-string: invalid conversion character", *where)
         if j < n and body[j] == ":":
-            k = j + 1
-            while k < n and body[k] != "}":
-                if body[k] == "{":
-                    l, c = _advance(pos_line, pos_col, body[:k])
-                    raise LiteralError("unsupported: computed format spec (nested '{...}') in an f-string", l, c)
-                k += 1
-            spec = body[j + 1: k]
-            j = k
+            spec, j = self._spec(j + 1)
         if j >= n or body[j] != "}":
-            raise LiteralError("f-string: expecting '}'", expr_line, expr_col)
+            raise LiteralError("f-string: expecting '}'", *where)
         if not expr.strip():
-            raise LiteralError("f-string: empty expression not allowed", expr_line, expr_col)
+            raise LiteralError("f-string: empty expression not allowed", *where)
         if expr.rstrip().endswith("="):
-            raise LiteralError("unsupported: self-documenting '=' in an f-string", expr_line, expr_col)
-        out.append(Field(expr, expr_line, expr_col, conversion, spec))
-        i = j + 1
-    if literal:
-        out.append(decode_segment(prefix, quote, "".join(literal).replace("{{", "{").replace("}}", "}")))
-    return out
+            raise LiteralError("unsupported: self-documenting '=' in an f-string", *where)
+        return Field(expr, *where, conversion, spec), j + 1
+
+    def _spec(self, k: int):
+        """The format spec starting at ``k`` (constant: a nested field is refused), and its end."""
+        body, n, start = self.body, len(self.body), k
+        while k < n and body[k] != "}":
+            if body[k] == "{":
+                raise LiteralError("unsupported: computed format spec (nested '{...}') in an f-string", *self.at(k))
+            k += 1
+        return body[start:k], k

@@ -31,25 +31,7 @@ class OperatorEmitter:
             else:
                 self.floats.add(t)
             return t
-        ka, kb = self.known.get(a), self.known.get(b)
-        # an operand known to be a float makes every arithmetic result a float (or an error)
-        floats = type(ka) is float or type(kb) is float or a in self.floats or b in self.floats
-        if inplace:                        # `lst += x` extends: only the left operand tells
-            floats = type(ka) is float or a in self.floats
-        numbers = ka is not None or kb is not None or floats
-        guard = None                       # None: no native path; "": native always
-        if floats and op in _ARITH and (op is not Op.MOD or type(ka) is float or a in self.floats):
-            guard = ""             # (`fmt % 1.5` with a str fmt formats: it must go through apply)
-        elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
-            guard = ""
-        elif op is Op.ADD and numbers and not inplace:
-            guard = ""
-        elif op is Op.MUL and floats and not inplace:
-            guard = ""
-        elif op in _ARITH:
-            # numbers on both sides (or a float on the left) never reach apply's sequence checks
-            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else \
-                f"_type({a}) is _float or (_type({a}) is _int and _type({b}) in _NUM)"
+        guard, floats = self._native_guard(op, a, b, inplace)
         sym = _ARITH.get(op)
         if guard is not None:
             if guard:
@@ -81,6 +63,30 @@ class OperatorEmitter:
         if guard:
             self.ind -= 1
         return t
+
+    def _native_guard(self, op: Op, a: str, b: str, inplace: bool):
+        """``(guard, floats)``: the test under which CPython's own operator may compute
+        ``a op b`` (None: never; "": always), and whether the result is known to be a float."""
+        ka, kb = self.known.get(a), self.known.get(b)
+        # an operand known to be a float makes every arithmetic result a float (or an error)
+        floats = type(ka) is float or type(kb) is float or a in self.floats or b in self.floats
+        if inplace:                        # `lst += x` extends: only the left operand tells
+            floats = type(ka) is float or a in self.floats
+        numbers = ka is not None or kb is not None or floats
+        guard = None                       # None: no native path; "": native always
+        if floats and op in _ARITH and (op is not Op.MOD or type(ka) is float or a in self.floats):
+            guard = ""             # (`fmt % 1.5` with a str fmt formats: it must go through apply)
+        elif op in (Op.SUB, Op.DIV, Op.FLOORDIV) and not inplace:
+            guard = ""
+        elif op is Op.ADD and numbers and not inplace:
+            guard = ""
+        elif op is Op.MUL and floats and not inplace:
+            guard = ""
+        elif op in _ARITH:
+            # numbers on both sides (or a float on the left) never reach apply's sequence checks
+            guard = f"_type({a}) in _NUM" if inplace or op is Op.MOD else \
+                f"_type({a}) is _float or (_type({a}) is _int and _type({b}) in _NUM)"
+        return guard, floats
 
     def native(self, t: str, a: str, sym: str, b: str, span, inplace: bool) -> None:
         """``t = a sym b`` (``t = a; t sym= b`` in place) with CPython's operator, its error at ``span``."""
