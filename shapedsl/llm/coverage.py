@@ -25,7 +25,7 @@ from typing import Optional
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.ir import T
 from shapedsl.library import Library, compile_library
-from shapedsl.llm.parse import _DEF, _segments
+from shapedsl.llm.parse import _DEF, _segments, judge_import
 
 MAX_COMBOS = 512
 MEASURE = ("a program's structure is the multiset of its library calls, each reduced to the function and its "
@@ -38,8 +38,9 @@ def compose(library_source: str, extra_source: str) -> str:
     dropped, its other imports moved to the top, the library's own definitions of the functions
     the extra defines (an example library's ``sample_shape``) left out."""
     lines = extra_source.splitlines()
-    imports = [ln for ln in lines if ln.startswith(("import ", "from typing import"))]
-    keep = [ln for ln in lines if ln not in imports and not ln.startswith(("from library import", "from interface import"))]
+    verdicts = {ln: judge_import(ln) for ln in set(lines) if ln.startswith(("import ", "from "))}
+    imports = [ln for ln in lines if verdicts.get(ln) is not None and not verdicts[ln].library]
+    keep = [ln for ln in lines if verdicts.get(ln) is None]
     redefined = set(defined(extra_source))
     lib_lines = library_source.splitlines()
     drop = {k for s, e in _segments(lib_lines) if _def_name(lib_lines[s]) in redefined for k in range(s, e)}

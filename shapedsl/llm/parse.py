@@ -11,11 +11,15 @@ compiler stays the judge of what is left.
   incomplete last definition is dropped;
 - ``LLM103`` note: prose around the code (dropped);
 - ``LLM104`` note: several code blocks, joined in order;
-- ``LLM105`` warning: the preamble (``Part``, ``CoordFrame``, ``make_part``, ``group_parts``)
+- ``LLM105`` warning: the preamble (the definitions :mod:`shapedsl.frontend.preamble` documents)
   redefined: dropped, the built-in ones are used;
 - ``LLM106`` warning: a function defined twice: the last definition is kept;
-- ``LLM107`` warning: top-level code besides definitions (example calls, ``__main__`` blocks,
-  other imports): dropped;
+- ``LLM107`` warning: top-level code besides definitions (example calls, ``__main__`` blocks):
+  dropped;
+- an import the language rejects keeps the language's code (``SD201``, ``SD203``, ``SD204``) as a
+  warning and is dropped: :func:`judge_import` asks the front end, so the parser accepts exactly
+  the imports the compiler does (``from library``/``interface`` imports are dropped silently: the
+  pipeline writes its own);
 - ``LLM108`` warning: a definition that was not asked for (another library function): dropped;
 - ``LLM109`` error: a requested function is missing.
 """
@@ -26,7 +30,10 @@ import re
 from dataclasses import dataclass, field
 from typing import Optional
 
-from shapedsl.diagnostics import CODES, Diagnostic, Severity, Span
+from shapedsl.diagnostics import CODES, CompileError, Diagnostic, Severity, Span
+from shapedsl.frontend import preamble
+from shapedsl.frontend.lower import lower_module
+from shapedsl.frontend.parse import parse_source
 
 # The pipeline's own stable codes, registered beside shapedsl's SDxxx ones.
 LLM_CODES = {
@@ -45,9 +52,9 @@ LLM_CODES = {
 }
 CODES.update(LLM_CODES)
 
-PREAMBLE_NAMES = frozenset({"Part", "CoordFrame", "make_part", "group_parts"})
+# The definitions a response may copy from the prompt's preamble: the language's documented ones.
+PREAMBLE_NAMES = frozenset(preamble.documented())
 _FENCE = re.compile(r"^[ \t]*```[ \t]*([A-Za-z0-9_+-]*)[ \t]*$")
-_ALLOWED_IMPORTS = re.compile(r"^(from\s+(typing|interface|library)\s+import\s+.+|import\s+(math|random)\s*)$")
 _DEF = re.compile(r"^(async\s+)?(def|class)\s+([A-Za-z_][A-Za-z0-9_]*)")
 
 
@@ -143,13 +150,9 @@ def _complete(seg: list[str]) -> bool:
     return depth == 0 and bool(last) and not last[-1].rstrip().endswith((":", ",", "\\", "+", "-", "*", "/", "="))
 
 
-def extract_code(text: str, where: str, finish_reason: str = "stop", want: Optional[set[str]] = None,
-                 forbid: frozenset[str] = frozenset()) -> Extracted:
-    """Python code from a response.  ``want``: functions that must be defined; ``forbid``:
-    names that must not be (other library functions), dropped with LLM108."""
-    res = Extracted()
+def _code_blocks(text: str, where: str, diags: list[Diagnostic]) -> list[Block]:
+    """The fenced (or bare) Python blocks that hold definitions; notes on the rest."""
     found, prose = blocks(text)
-    res.blocks = found
     code_blocks = [b for b in found if b.lang in ("python", "py", "python3", "")]
     if not found and _looks_like_code(text):
         code_blocks = [Block("python", text, 1, True)]
@@ -157,21 +160,119 @@ def extract_code(text: str, where: str, finish_reason: str = "stop", want: Optio
     loose = [b for b in code_blocks if not _looks_like_code(b.text) and b.text.strip()]
     code_blocks = [b for b in code_blocks if _looks_like_code(b.text)]
     if not code_blocks:
-        res.diagnostics.append(_diag("LLM101", Severity.ERROR, where, 1, "no code in the response",
-                                     "answer with one ```python block"))
-        return res
+        diags.append(_diag("LLM101", Severity.ERROR, where, 1, "no code in the response",
+                           "answer with one ```python block"))
+        return []
     for b in loose:                      # usage examples: calls and prints, no definition
-        res.diagnostics.append(_diag("LLM107", Severity.WARNING, where, b.line,
-                                     f"a code block without definitions dropped: {b.text.strip().splitlines()[0][:60]}"))
+        diags.append(_diag("LLM107", Severity.WARNING, where, b.line,
+                           f"a code block without definitions dropped: {b.text.strip().splitlines()[0][:60]}"))
     if prose:
-        res.diagnostics.append(_diag("LLM103", Severity.NOTE, where, 1, "prose around the code (dropped)"))
+        diags.append(_diag("LLM103", Severity.NOTE, where, 1, "prose around the code (dropped)"))
     if len(code_blocks) > 1:
-        res.diagnostics.append(_diag("LLM104", Severity.NOTE, where, code_blocks[1].line,
-                                     f"{len(code_blocks)} code blocks, joined in order"))
+        diags.append(_diag("LLM104", Severity.NOTE, where, code_blocks[1].line,
+                           f"{len(code_blocks)} code blocks, joined in order"))
+    return code_blocks
+
+
+@dataclass(frozen=True)
+class ImportVerdict:
+    """What the language says of one top-level import statement."""
+    library: bool                         # ``from library|interface import ...``: the pipeline writes its own
+    errors: tuple[Diagnostic, ...]        # the language's errors: the import is not allowed
+
+    @property
+    def allowed(self) -> bool:
+        return not self.errors
+
+
+def judge_import(source: str, where: str = "<import>") -> Optional[ImportVerdict]:
+    """The front end's verdict on ``source`` if it is one top-level import statement (None if it
+    is not one): parsed and lowered as the compiler does, with ``library`` and ``interface``
+    resolvable as in a program file (the names they export are checked when the library loads)."""
+    try:
+        text, tree = parse_source(source.rstrip("\n") + "\n", where)
+    except CompileError:
+        return None
+    if len(tree.children) != 1 or tree.children[0].data not in ("import_name", "import_from"):
+        return None
+    resolved: list[str] = []
+
+    def resolve(module: str, span: Span) -> None:
+        resolved.append(module)          # no names to check here: the lowerer stops at this import
+        return None
+
+    try:
+        _, diags = lower_module(tree, where, text, resolve_import=resolve)
+    except CompileError as exc:
+        diags = list(exc.diagnostics)
+    return ImportVerdict(bool(resolved), tuple(d for d in diags if d.is_error))
+
+
+class _Kept:
+    """The definitions, constants and imports kept from the segments of a response, in order."""
+
+    def __init__(self, where: str, forbid: frozenset[str], diags: list[Diagnostic]):
+        self.where, self.forbid, self.diags = where, forbid, diags
+        self.kept: dict[str, list[str]] = {}      # name (a constant's with "=") -> lines, in first-seen order
+        self.order: list[str] = []
+        self.header: list[str] = []
+
+    def warn(self, code: str, line: int, message: str) -> None:
+        self.diags.append(_diag(code, Severity.WARNING, self.where, line, message))
+
+    def segment(self, seg: list[str], line: int) -> None:
+        first = seg[0] if seg else ""
+        m = _DEF.match(first if not first.startswith("@") else next((x for x in seg if _DEF.match(x)), ""))
+        if m:
+            self.definition(m.group(2), m.group(3), seg, line)
+        elif (verdict := judge_import("\n".join(seg), self.where)) is not None:
+            self.import_(verdict, seg, line)
+        elif re.match(r"^[A-Z_][A-Z0-9_]*\s*(:[^=]+)?=", first):     # a module constant table
+            self.keep("=" + first.split("=", 1)[0].split(":")[0].strip(), seg)
+        elif not (first.strip().startswith(('"""', "'''")) and not self.order):      # a module doc-string
+            self.warn("LLM107", line, f"top-level code dropped: {first.strip()[:60]}")
+
+    def definition(self, kind: str, name: str, seg: list[str], line: int) -> None:
+        if name in PREAMBLE_NAMES:
+            self.warn("LLM105", line, f"the response redefines the preamble's {name}: dropped, the built-in one is used")
+        elif kind == "class":
+            self.warn("LLM107", line, f"class {name} dropped (libraries are functions)")
+        elif name in self.forbid:
+            self.warn("LLM108", line, f"{name}() was not asked for here: dropped")
+        else:
+            if name in self.kept:
+                self.warn("LLM106", line, f"{name}() is defined twice: the last definition is kept")
+            self.keep(name, seg)
+
+    def import_(self, verdict: ImportVerdict, seg: list[str], line: int) -> None:
+        for d in verdict.errors:         # the language's own code, located in the response
+            self.diags.append(Diagnostic(d.code, Severity.WARNING, Span(self.where, line + d.span.line - 1, d.span.col),
+                                         f"{d.message}: dropped", d.hint))
+        text = "\n".join(seg)
+        if verdict.allowed and not verdict.library and text not in self.header:
+            self.header.append(text)
+
+    def keep(self, key: str, seg: list[str]) -> None:
+        if key not in self.kept:
+            self.order.append(key)
+        self.kept[key] = seg
+
+    def code(self) -> str:
+        body = "\n\n\n".join("\n".join(self.kept[n]) for n in self.order)
+        return ("\n".join(self.header) + "\n\n\n" if self.header else "") + body + ("\n" if body else "")
+
+
+def extract_code(text: str, where: str, finish_reason: str = "stop", want: Optional[set[str]] = None,
+                 forbid: frozenset[str] = frozenset()) -> Extracted:
+    """Python code from a response.  ``want``: functions that must be defined; ``forbid``:
+    names that must not be (other library functions), dropped with LLM108."""
+    res = Extracted()
+    res.blocks = blocks(text)[0]
+    code_blocks = _code_blocks(text, where, res.diagnostics)
+    if not code_blocks:
+        return res
     truncated = finish_reason == "length" or not code_blocks[-1].closed
-    kept: dict[str, list[str]] = {}      # name -> lines, in first-seen order
-    order: list[str] = []
-    header: list[str] = []
+    kept = _Kept(where, forbid, res.diagnostics)
     for b in code_blocks:
         lines = b.text.splitlines()
         segs = _segments(lines)
@@ -179,63 +280,21 @@ def extract_code(text: str, where: str, finish_reason: str = "stop", want: Optio
             seg = lines[s:e]
             while seg and not seg[-1].strip():
                 seg.pop()
-            line_no = b.line + s
-            first = seg[0] if seg else ""
-            last_seg = b is code_blocks[-1] and n == len(segs) - 1
-            if truncated and last_seg and not _complete(seg):
-                res.diagnostics.append(_diag("LLM102", Severity.WARNING, where, line_no,
+            if truncated and b is code_blocks[-1] and n == len(segs) - 1 and not _complete(seg):
+                res.diagnostics.append(_diag("LLM102", Severity.WARNING, where, b.line + s,
                                              "output truncated: the last definition is incomplete and was dropped",
                                              "ask for shorter output or raise max_tokens"))
                 truncated = False
                 continue
-            m = _DEF.match(first.lstrip("@") if not first.startswith("@") else
-                           next((x for x in seg if _DEF.match(x)), ""))
-            if m:
-                name = m.group(3)
-                if name in PREAMBLE_NAMES:
-                    res.diagnostics.append(_diag("LLM105", Severity.WARNING, where, line_no,
-                                                 f"the response redefines the preamble's {name}: dropped, "
-                                                 "the built-in one is used"))
-                    continue
-                if m.group(2) == "class":
-                    res.diagnostics.append(_diag("LLM107", Severity.WARNING, where, line_no,
-                                                 f"class {name} dropped (libraries are functions)"))
-                    continue
-                if name in forbid:
-                    res.diagnostics.append(_diag("LLM108", Severity.WARNING, where, line_no,
-                                                 f"{name}() was not asked for here: dropped"))
-                    continue
-                if name in kept:
-                    res.diagnostics.append(_diag("LLM106", Severity.WARNING, where, line_no,
-                                                 f"{name}() is defined twice: the last definition is kept"))
-                else:
-                    order.append(name)
-                kept[name] = seg
-                continue
-            stripped = first.strip()
-            if _ALLOWED_IMPORTS.match(stripped):
-                if stripped not in header and not stripped.startswith(("from interface", "from library")):
-                    header.append(stripped)
-                continue
-            if re.match(r"^[A-Z_][A-Z0-9_]*\s*(:[^=]+)?=", first):     # a module constant table
-                key = "=" + first.split("=", 1)[0].split(":")[0].strip()
-                if key not in kept:
-                    order.append(key)
-                kept[key] = seg
-                continue
-            if stripped.startswith(('"""', "'''")) and not order:
-                continue          # a module doc-string
-            res.diagnostics.append(_diag("LLM107", Severity.WARNING, where, line_no,
-                                         f"top-level code dropped: {stripped[:60]}"))
+            kept.segment(seg, b.line + s)
     if truncated:
         res.diagnostics.append(_diag("LLM102", Severity.WARNING, where, code_blocks[-1].line,
                                      "output truncated (finish_reason length or an unclosed fence)"))
-    res.functions = [n for n in order if not n.startswith("=")]
+    res.functions = [n for n in kept.order if not n.startswith("=")]
     for name in sorted(want or ()):
-        if name not in kept:
+        if name not in kept.kept:
             res.diagnostics.append(_diag("LLM109", Severity.ERROR, where, 1, f"the response does not define {name}()"))
-    body = "\n\n\n".join("\n".join(kept[n]) for n in order)
-    res.code = ("\n".join(header) + "\n\n\n" if header else "") + body + ("\n" if body else "")
+    res.code = kept.code()
     return res
 
 

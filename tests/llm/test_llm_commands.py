@@ -10,6 +10,7 @@ from shapedsl.llm import coverage
 
 ROOT = Path(__file__).resolve().parents[2]
 CHAIR = ROOT / "examples" / "chair"
+SAMPLER = ROOT / "shapedsl" / "llm" / "authored" / "chair" / "sampler_1.py"
 INTERFACE = '''from typing import List
 
 
@@ -32,9 +33,17 @@ def test_jaccard_of_structures():
     assert coverage.jaccard(a, b) == 1 - 1 / 4
 
 
+def test_compose_moves_the_imports_the_language_accepts_and_drops_library_ones():
+    sam = ("from library import *\nfrom math import sqrt\nimport math as m\n\n\n"
+           "def sample_shape():\n    return sqrt(m.pi)\n")
+    src = coverage.compose("def seat(x: float) -> float:\n    return x\n", sam)
+    assert src.startswith("from math import sqrt\nimport math as m\n") and "from library" not in src
+    assert src.count("import") == 2 and "def sample_shape" in src and "def seat" in src
+
+
 def test_sampler_report_json():
     res = CliRunner().invoke(main, ["sampler-report", str(CHAIR / "library.py"),
-                                    str(ROOT / "llm" / "authored" / "chair" / "sampler_1.py"),
+                                    str(SAMPLER),
                                     "--samples", "12", "--json"])
     assert res.exit_code == 0, res.output
     rep = json.loads(res.output)
@@ -46,7 +55,7 @@ def test_sampler_report_json():
     assert d["seed_programs"] == len(list((CHAIR / "programs").glob("*.py")))
     assert 0 <= d["seed_to_sample"] <= 1 and "Jaccard" in d["measure"]
     text = CliRunner().invoke(main, ["sampler-report", str(CHAIR / "library.py"),
-                                     str(ROOT / "llm" / "authored" / "chair" / "sampler_1.py"), "--samples", "3"]).output
+                                     str(SAMPLER), "--samples", "3"]).output
     assert "structure distance to the" in text and "seat: 3 calls" in text
 
 

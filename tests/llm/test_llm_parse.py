@@ -1,6 +1,13 @@
 """Responses as models write them: every oddity is a diagnostic with a stable code, never a crash."""
+import ast
+import re
+from pathlib import Path
+
 import pytest
 
+import shapedsl
+from shapedsl.diagnostics import Severity
+from shapedsl.frontend import preamble
 from shapedsl.llm import parse, prompts
 
 F = '''def seat(CF: CoordFrame, thickness: float = 0.2) -> List[Part]:
@@ -79,3 +86,75 @@ def test_prompts_are_files_with_every_slot_filled():
     assert "SD100" in text and "{{" not in text
     with pytest.raises(KeyError, match="needs diagnostics"):
         prompts.render("repair.txt")
+
+
+# Import lines as models write them: the parser's verdict must be the compiler's on every one.
+IMPORT_LINES = ["import math", "import math as m", "import random", "import typing", "from math import sqrt",
+                "from math import sqrt as root, pi", "from typing import List", "from typing import List, Tuple",
+                "from random import uniform", "from random import seed", "from math import nothing",
+                "from math import *", "import os", "from os import path", "import numpy as np", "import math, os",
+                "from __future__ import annotations", "import math.sqrt"]
+
+
+def _compiler_codes(line):
+    try:
+        lib = shapedsl.compile_library(line + "\n")
+    except shapedsl.CompileError as exc:
+        return sorted(d.code for d in exc.diagnostics if d.is_error)
+    return sorted(d.code for d in lib.diagnostics if d.is_error)
+
+
+@pytest.mark.parametrize("line", IMPORT_LINES)
+def test_the_parser_judges_imports_as_the_compiler_does(line):
+    verdict = parse.judge_import(line)
+    assert verdict is not None and not verdict.library
+    assert sorted(d.code for d in verdict.errors) == _compiler_codes(line)
+
+
+def test_imports_the_language_accepts_are_kept_and_others_carry_its_code():
+    head = "from math import sqrt\nimport math as m\nfrom typing import List\nimport os\nfrom interface import *\n\n"
+    ex = parse.extract_code("```python\n" + head + F + "\n```", "r", want={"seat"})
+    assert ex.ok and ex.functions == ["seat"]
+    assert ex.code.startswith("from math import sqrt\nimport math as m\nfrom typing import List\n\n\n")
+    assert "import os" not in ex.code and "interface" not in ex.code
+    rejected = [d for d in ex.diagnostics if d.code == "SD201"]
+    assert len(rejected) == 1 and rejected[0].span.line == 5 and "dropped" in rejected[0].message
+    assert rejected[0].severity is Severity.WARNING
+
+
+def test_a_multi_line_import_is_kept_whole():
+    ex = parse.extract_code("```python\nfrom typing import (\n    List,\n    Tuple,\n)\n\n" + F + "\n```", "r")
+    assert ex.code.startswith("from typing import (\n    List,\n    Tuple,\n)\n\n\n")
+    shapedsl.compile_library(ex.code)
+
+
+def test_library_imports_are_the_compilers_library_imports():
+    assert parse.judge_import("from interface import *").library
+    assert parse.judge_import("from library import seat, legs").library
+    assert parse.judge_import("x = 1") is None and parse.judge_import("def f(): pass") is None
+
+
+@pytest.mark.parametrize("name", sorted(preamble.documented()))
+def test_every_documented_preamble_definition_is_dropped(name):
+    kind = "class" if name[0].isupper() else "def"
+    text = f"```python\n{kind} {name}(x):\n    pass\n\n\n" + F + "\n```"
+    ex = parse.extract_code(text, "r", want={"seat"})
+    assert codes(ex) == ["LLM105"] and ex.functions == ["seat"]
+    assert "LLM105" not in codes(parse.extract_code(text.replace(name, "other_" + name), "r", want={"seat"}))
+
+
+def _literal_sets(tree):
+    for node in ast.walk(tree):
+        if isinstance(node, (ast.Set, ast.Tuple, ast.List)):
+            yield {e.value for e in node.elts if isinstance(e, ast.Constant) and isinstance(e.value, str)}
+
+
+def test_llm_holds_no_list_of_the_languages_modules_or_preamble():
+    """The language's rules live in the front end: a set of module or preamble names in llm/ is a second copy."""
+    modules = {"math", "random", "typing"}
+    names = set(preamble.documented())
+    for path in sorted(Path(parse.__file__).parent.glob("*.py")):
+        source = path.read_text(encoding="utf-8")
+        for strings in _literal_sets(ast.parse(source)):
+            assert len(strings & modules) < 2 and len(strings & names) < 2, (path.name, strings)
+        assert not re.search(r"\(math\|random|\(typing\|", source), path.name
