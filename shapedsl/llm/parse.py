@@ -133,6 +133,14 @@ def _segments(lines: list[str]) -> list[tuple[int, int]]:
     return merged
 
 
+def _statement(seg: list[str]) -> list[str]:
+    """A segment without the blank and comment lines that follow its statement (they lead into the next one)."""
+    end = len(seg)
+    while end > 1 and (not seg[end - 1].strip() or seg[end - 1].lstrip().startswith("#")):
+        end -= 1
+    return seg[:end]
+
+
 def _diag(code: str, sev: Severity, where: str, line: int, message: str, hint: Optional[str] = None) -> Diagnostic:
     return Diagnostic(code, sev, Span(where, max(1, line), 1), message, hint)
 
@@ -225,8 +233,8 @@ class _Kept:
         m = _DEF.match(first if not first.startswith("@") else next((x for x in seg if _DEF.match(x)), ""))
         if m:
             self.definition(m.group(2), m.group(3), seg, line)
-        elif (verdict := judge_import("\n".join(seg), self.where)) is not None:
-            self.import_(verdict, seg, line)
+        elif (verdict := judge_import("\n".join(_statement(seg)), self.where)) is not None:
+            self.import_(verdict, _statement(seg), line)
         elif re.match(r"^[A-Z_][A-Z0-9_]*\s*(:[^=]+)?=", first):     # a module constant table
             self.keep("=" + first.split("=", 1)[0].split(":")[0].strip(), seg)
         elif not (first.strip().startswith(('"""', "'''")) and not self.order):      # a module doc-string

@@ -122,8 +122,8 @@ def test_imports_the_language_accepts_are_kept_and_others_carry_its_code():
     assert rejected[0].severity is Severity.WARNING
 
 
-def test_a_multi_line_import_is_kept_whole():
-    ex = parse.extract_code("```python\nfrom typing import (\n    List,\n    Tuple,\n)\n\n" + F + "\n```", "r")
+def test_a_multi_line_import_is_kept_whole_without_the_comment_after_it():
+    ex = parse.extract_code("```python\nfrom typing import (\n    List,\n    Tuple,\n)\n\n# the seat\n" + F + "\n```", "r")
     assert ex.code.startswith("from typing import (\n    List,\n    Tuple,\n)\n\n\n")
     shapedsl.compile_library(ex.code)
 
