@@ -28,17 +28,18 @@ from shapedsl import ir
 from shapedsl.diagnostics import Diagnostic, Span, error, warning
 from shapedsl.analysis.typeinfer import (
     NEVER, NONE, PART, STR, UNKNOWN, FunctionTypes, ModuleTypes, Type, is_numeric)
+from shapedsl.analysis.lattice import CALLABLE_KINDS, VALUE_KINDS
 from shapedsl.ir import T
+from shapedsl.values import FIELDS
 
 from shapedsl.frontend.lower import FUNCTION_CODES
 
 REJECTING_CODES = FUNCTION_CODES
 PARAM_TYPES = (T.FLOAT, T.INT, T.BOOL, T.STR)
-_VALUES = frozenset({"int", "float", "bool", "str", "None", "Part", "CoordFrame", "list", "tuple", "dict",
-                     "range", "iter"})
-_CALLABLE_KINDS = frozenset({"function", "module", "method"})
-_PART_FIELDS = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
-_MAKE_PART = ("part_name",) + _PART_FIELDS
+_VALUES = VALUE_KINDS
+_CALLABLE_KINDS = CALLABLE_KINDS
+_PART_FIELDS = FIELDS
+_MAKE_PART = ("part_name",) + FIELDS
 
 
 def function_diagnostics(fn: ir.FunctionDef, types: ModuleTypes) -> list[Diagnostic]:

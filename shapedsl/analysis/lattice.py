@@ -44,6 +44,19 @@ NUMBER = Type("union", (FLOAT, INT))
 FLOAT_FRAME = Type("CoordFrame", (FLOAT,))
 MODULE, FUNCTION = Type("module"), Type("function")
 
+# The one vocabulary of type names that every stage reads: the kinds that are run-time values
+# (the interface contract's), the kinds that are callables, and the scalar types with the
+# Python type of their values and the one-letter code the backends use for them (the compiled
+# path's kinds, the numba generator's representations ``i f b s``; numba adds representations
+# of its own for what it stores differently: see shapedsl.backends.numba.types).
+VALUE_KINDS = frozenset({"int", "float", "bool", "str", "None", "Part", "CoordFrame", "list", "tuple", "dict",
+                         "range", "iter"})
+CALLABLE_KINDS = frozenset({"function", "module", "method"})
+SCALARS = {INT: (int, "i"), FLOAT: (float, "f"), BOOL: (bool, "b"), STR: (str, "s")}
+PYTHON_TYPES = {t: py for t, (py, _) in SCALARS.items()}
+CODES = {t: code for t, (_, code) in SCALARS.items()}
+CODE_OF_PYTHON_TYPE = {py: code for py, code in SCALARS.values()}
+
 
 def list_of(t: Type) -> Type:
     return Type("list", (t,))

@@ -159,7 +159,7 @@ class Lowerer(ExprLowerer):
                 mods = [".".join(str(t) for t in dn.children[0].children) if sub.data == "import_name"
                         else ".".join(str(t) for t in sub.children[0].children)
                         for dn in (sub.children if sub.data == "import_name" else [sub])]
-                bad = [m for m in mods if m not in ("typing", "math", "random")]
+                bad = [m for m in mods if m not in B.IMPORTABLE]
                 if bad:
                     self.diags.append(error("SD201", self.span(sub), f"'import {bad[0]}' is not allowed",
                                             "even in code that shapedsl does not run"))
@@ -201,7 +201,7 @@ class Lowerer(ExprLowerer):
             elif st.data == "import_name":
                 for dn in st.children:
                     module = str(dn.children[0].children[0])
-                    if module in ("math", "random") and len(dn.children[0].children) == 1:
+                    if module in B.MODULE_MEMBERS and len(dn.children[0].children) == 1:
                         bound = str(dn.children[1] or module)
                         self.globals.add(bound)
                         self.facades[bound] = module
@@ -230,7 +230,7 @@ class Lowerer(ExprLowerer):
                 dotted = ".".join(str(t) for t in dn.children[0].children)
                 if dotted == "typing":
                     continue
-                if dotted not in ("math", "random"):
+                if dotted not in B.MODULE_MEMBERS:
                     raise self.err("SD201", st, f"'import {dotted}' is not allowed{where}",
                                    "only typing, math and random can be imported")
                 bound = self.name_of(dn.children[1]) if dn.children[1] is not None else dotted
@@ -242,7 +242,7 @@ class Lowerer(ExprLowerer):
         names = _import_from_names(st)
         if module == "typing":
             return
-        if module in ("math", "random"):
+        if module in B.MODULE_MEMBERS:
             members = B.MODULE_MEMBERS[module]
             for tok in names:
                 if str(tok) == "*":

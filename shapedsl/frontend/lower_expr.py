@@ -18,6 +18,7 @@ from shapedsl.diagnostics import Span, error, warning
 from shapedsl.ir import Scope, T
 from shapedsl.limits import DEFAULT_LIMITS
 from shapedsl.ops import BINARY_SYMBOLS, COMPARE_SYMBOLS, Op, apply
+from shapedsl.frontend.preamble import documented
 from shapedsl.frontend.parse import check_tree_shape, normalize_name, parse_text
 from shapedsl.frontend.strings import Field, LiteralError, decode_plain, split_fstring, split_prefix
 from shapedsl.values import ATTRIBUTES
@@ -34,7 +35,7 @@ _UNSUPPORTED = {
     "and_expr": "bitwise operator '&'", "shift_expr": "shift operator",
     "ellipsis": "'...' as a value",
 }
-PREAMBLE_NAMES = frozenset({"Part", "CoordFrame", "make_part", "group_parts"})
+PREAMBLE_NAMES = frozenset(documented())     # the default operations a copied preamble may define
 VALUE_ATTRS = frozenset().union(*ATTRIBUTES.values())
 _ANNOTATION_TYPES = {"float": T.FLOAT, "int": T.INT, "bool": T.BOOL, "str": T.STR,
                      "CoordFrame": T.FRAME, "Part": T.PART, "list": T.LIST, "List": T.LIST,
@@ -143,7 +144,7 @@ class ExprLowerer:
         # CPython raises NameError only when the line runs: report it (a check error that does
         # not stop loading, see RUN_TIME_CODES) and lower it to a global lookup that raises it
         self.diags.append(error("SD301", sp, f"name '{name}' is not defined",
-                                f"add 'import {name}' at the top of the file" if name in ("math", "random") else None))
+                                f"add 'import {name}' at the top of the file" if name in B.MODULE_MEMBERS else None))
         self.undefined.add(name)
         return ir.Name(name, sp, Scope.GLOBAL)
 

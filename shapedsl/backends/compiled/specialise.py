@@ -22,6 +22,7 @@ from dataclasses import dataclass
 from typing import Optional
 
 from shapedsl import ir
+from shapedsl.analysis.lattice import BOOL, CODES, PYTHON_TYPES
 from shapedsl.analysis.typeinfer import (
     FLOAT, FLOAT_FRAME, INT, NEVER, STR, UNKNOWN, Type, infer_module, infer_specialised, join)
 from shapedsl.runtime.interp import UserFunction
@@ -80,8 +81,10 @@ def spec_types(fn: UserFunction) -> Optional[tuple]:
 
 
 _MAX_EMISSIONS = 8
-_SEED = {float: FLOAT, int: INT, str: STR, CoordFrame: FLOAT_FRAME}
-_KIND = {FLOAT: "f", INT: "i", STR: "s"}
+# the declared parameter types a specialised entry is compiled for, and the kinds it keeps
+# (lattice's codes of float, int and str: a bool local gets no kind)
+_SEED = {**{py: t for t, py in PYTHON_TYPES.items() if t is not BOOL}, CoordFrame: FLOAT_FRAME}
+_KIND = {t: code for t, code in CODES.items() if t is not BOOL}
 
 
 def _shape(t: Type):
