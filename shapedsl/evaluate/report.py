@@ -12,10 +12,11 @@ from typing import TYPE_CHECKING, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.evaluate.sheets import write_sheets
 from shapedsl.validate.report import write_atomic
 
 if TYPE_CHECKING:  # pragma: no cover
-    from shapedsl.evaluate.run import EvalRun
+    from shapedsl.evaluate.records import EvalRun
 
 REPORT_VERSION = 1
 BOOTSTRAP = 1000
@@ -179,7 +180,6 @@ def shapes_csv(rows: Sequence[dict]) -> str:
 
 def write_outputs(run: "EvalRun", out: Path) -> dict:
     rep = build_report(run)
-    from shapedsl.evaluate.sheets import write_sheets
     rep["sheets"] = write_sheets(run, out / "sheets")
     write_atomic(out / "shapes.csv", shapes_csv(run.rows))
     write_atomic(out / "table.md", markdown(rep))

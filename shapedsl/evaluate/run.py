@@ -13,7 +13,7 @@ import hashlib
 import json
 import os
 import time
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict
 from pathlib import Path
 from typing import Callable, Optional
 
@@ -22,45 +22,13 @@ from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.evaluate import metrics
 from shapedsl.evaluate.data import EvalInputError, HeldOut, exclude_seeds, read_source
 from shapedsl.evaluate.libdir import LibraryDir, load_library_dir
+from shapedsl.evaluate.records import EvalConfig, EvalRun, pred_parts
+from shapedsl.evaluate.report import write_outputs
 from shapedsl.evaluate.systems import (BASELINES, LLM_ONLY, MAKE_PART_BASELINE, ModelSystem, Prediction,
                                        make_part_program, system_names)
 from shapedsl.validate.report import write_atomic
-from shapedsl.values import Part
 
 RUN_VERSION = 1
-
-
-@dataclass(frozen=True)
-class EvalConfig:
-    library_dir: str
-    shapes: str
-    out: str
-    model: Optional[str] = None
-    category: Optional[str] = None
-    limit: Optional[int] = None
-    time_budget: float = 4.0
-    max_samples: Optional[int] = None
-    baselines: tuple[str, ...] = ()
-    seed: int = 0
-    exclude_groups: bool = True          # leave out the seed shapes' PartNet group members too
-    n_points: Optional[int] = None       # surface points per shape (None: geometry's EVAL_POINTS)
-    sheet_rows: int = 4                  # worst and best shapes per metric on each contact sheet
-    restart: bool = False
-    baseline_library: Optional[str] = None   # --baseline llm-only: its library directory
-    baseline_model: Optional[str] = None     # and its model [default: DIR/models/cuboids.pt]
-
-
-@dataclass
-class EvalRun:
-    config: EvalConfig
-    library: LibraryDir
-    shapes: list[HeldOut]
-    excluded: int
-    systems: list[str]
-    rows: list[dict] = field(default_factory=list)
-    seconds: float = 0.0
-    model_info: dict = field(default_factory=dict)
-    baseline_info: dict = field(default_factory=dict)   # system -> its library, model, fns_per_lib
 
 
 def _sha256(path: Path) -> str:
@@ -297,15 +265,8 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
         say(f"[{k}/{len(todo)}] {name} {shape.id}: {what}  ({row['seconds']:.1f} s; ETA {_fmt_s(eta)})")
     run.rows = [done[(name, s.id)] for s in run.shapes for name in run.systems]
     run.seconds = time.perf_counter() - start
-    from shapedsl.evaluate.report import write_outputs
     write_outputs(run, out)
     return run
-
-
-def pred_parts(row: dict) -> list[Part]:
-    """The executed parts of a prediction as stored in its progress line."""
-    from shapedsl.geometry.io import part_from_json
-    return [part_from_json(p, i, row["id"]) for i, p in enumerate(row.get("pred_parts") or [])]
 
 
 __all__ = ["EvalConfig", "EvalRun", "FAILED", "append_progress", "baseline_inputs", "fingerprint",

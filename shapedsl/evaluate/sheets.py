@@ -6,10 +6,11 @@ from __future__ import annotations
 from pathlib import Path
 from typing import TYPE_CHECKING
 
+from shapedsl.evaluate.records import pred_parts
 from shapedsl.values import Part
 
 if TYPE_CHECKING:  # pragma: no cover
-    from shapedsl.evaluate.run import EvalRun
+    from shapedsl.evaluate.records import EvalRun
 
 #: metric -> True when higher is better.
 SHEET_METRICS = {"f1": True, "fscore": True, "voxel_iou": True, "chamfer": False}
@@ -22,7 +23,6 @@ def _label_coloured(parts) -> list[Part]:
 
 
 def _row_image(shape, row: dict, metric: str, tag: str):
-    from shapedsl.evaluate.run import pred_parts
     from shapedsl.geometry.render import render_image
     pred = pred_parts(row)
     value = row.get(metric)

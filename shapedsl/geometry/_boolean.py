@@ -46,6 +46,7 @@ import numpy as np
 
 from shapedsl.boxes import SIZE, bounds
 from shapedsl.geometry._common import MeshBooleanError, require
+from shapedsl.geometry.triangles import edges_closed
 
 
 #: Relative amount by which boxes are grown before the boolean (step 2 of the module doc-string).
@@ -158,11 +159,6 @@ def _merge_collapsed(verts: np.ndarray, on_plane: np.ndarray, faces: np.ndarray,
     return uniq, f[keep], face_box[keep]
 
 
-def _closed(faces: np.ndarray) -> bool:
-    from shapedsl.geometry.mesh import edges_closed
-    return edges_closed(faces)
-
-
 def _manifold_union(lo: np.ndarray, hi: np.ndarray, grow: float) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """The manifold3d union of the boxes ``[lo - grow, hi + grow]``, with each face's box index."""
     m3d = require("manifold3d", "the mesh union")
@@ -202,7 +198,7 @@ def _exact_union(lo: np.ndarray, hi: np.ndarray, eps: float,
     window = min(SNAP * eps, NECK * r / 4)
     snapped_verts, on_plane = _snap(verts, lo, hi, window)
     snapped = _merge_collapsed(snapped_verts, on_plane, faces, face_box, window)
-    return snapped if len(snapped[1]) and _closed(snapped[1]) else None
+    return snapped if len(snapped[1]) and edges_closed(snapped[1]) else None
 
 
 def union_boxes(boxes: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

@@ -35,6 +35,7 @@ from shapedsl.geometry._common import GeometryError, atomic_write, part_boxes, r
 from shapedsl.geometry.frames import FileFrame, output_frame
 from shapedsl.geometry.io import Normalization, restore_scale
 from shapedsl.geometry.palette import RGB, part_colours
+from shapedsl.geometry.triangles import compact, edges_closed, face_areas
 from shapedsl.values import Part
 
 FORMATS = ("glb", "gltf", "obj", "stl", "ply", "3mf")
@@ -74,31 +75,6 @@ class UnionMesh:
     def piece(self, index: int) -> tuple[np.ndarray, np.ndarray]:
         """The triangles of part ``index`` with their vertices (compacted)."""
         return compact(self.vertices, self.faces[self.face_part == index])
-
-
-def face_areas(vertices: np.ndarray, faces: np.ndarray) -> np.ndarray:
-    a, b, c = (vertices[faces[:, k]] for k in range(3))
-    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
-
-
-def edges_closed(faces: np.ndarray) -> bool:
-    """True when each directed edge occurs exactly once and is matched by its reverse."""
-    if len(faces) == 0:
-        return False
-    e = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    n = int(faces.max()) + 1
-    fwd = e[:, 0] * n + e[:, 1]
-    rev = e[:, 1] * n + e[:, 0]
-    fwd_sorted = np.sort(fwd)
-    if np.any(fwd_sorted[1:] == fwd_sorted[:-1]):
-        return False
-    return bool(np.array_equal(fwd_sorted, np.sort(rev)))
-
-
-def compact(vertices: np.ndarray, faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
-    """Drop unused vertices and renumber ``faces``."""
-    used, inverse = np.unique(faces.reshape(-1), return_inverse=True)
-    return vertices[used], inverse.reshape(-1, 3).astype(np.int64)
 
 
 def box_mesh(center: Sequence[float], size: Sequence[float]) -> tuple[np.ndarray, np.ndarray]:

@@ -17,7 +17,8 @@ from typing import Optional, Sequence
 import numpy as np
 
 from shapedsl.geometry._common import GeometryError
-from shapedsl.geometry.mesh import face_areas, union_mesh
+from shapedsl.geometry.mesh import union_mesh
+from shapedsl.geometry.triangles import face_areas
 from shapedsl.values import Part
 
 DEFAULT_POINTS = 2048

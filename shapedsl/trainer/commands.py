@@ -109,7 +109,7 @@ def infer(model, shapes, out_dir, time_budget, samples, seed, library, no_png):
 
 
 def _picture(item, res, path: Path) -> None:
-    from shapedsl.geometry import render
+    from shapedsl.geometry.render import render
     if item.parts is None:       # a mesh: the program alone
         render(res.parts, path, by="function", titles=("program",))
         return

@@ -35,9 +35,7 @@ from shapedsl.trainer.data import collate, features
 from shapedsl.trainer.programs import Executor, program_source
 from shapedsl.trainer.search import Scorer, merge
 from shapedsl.trainer.tokenizer import make_part_call
-
-UNSTRUCTURED_SAMPLES = 1000
-TOP_P = 0.9
+from shapedsl.trainer.unstructured import UNSTRUCTURED_SAMPLES, choose, points_input
 
 
 @dataclass
@@ -105,7 +103,6 @@ class Recognizer:
         if target_points is not None:
             if self.modality == "cuboids":
                 raise ShapeDSLError("a cuboid model needs cuboid input (a shape JSON), not a mesh")
-            from shapedsl.trainer.unstructured import points_input
             bbox, batch_in, target = points_input(np.asarray(target_points, dtype=np.float64), self.cfg, seed)
             parts = None
         else:
@@ -117,7 +114,6 @@ class Recognizer:
         if self.modality == "cuboids":
             res = self._structured(parts, bbox, batch_in, gen, time_budget, max_samples, batch, start)
         else:
-            from shapedsl.trainer.unstructured import choose
             res = choose(self, parts, target, bbox, batch_in, gen, time_budget,
                          max_samples or UNSTRUCTURED_SAMPLES, batch, start)
         res.shape_id = shape_id

@@ -19,6 +19,8 @@ from shapedsl.trainer.config import Config
 from shapedsl.trainer.data import features
 from shapedsl.trainer.tokenizer import make_part_call
 
+UNSTRUCTURED_SAMPLES = 1000     # nucleus samples per shape when no max_samples is given
+TOP_P = 0.9                     # their nucleus (top-p) mass
 SELECT_POINTS = 1024            # points per candidate for the Chamfer choice
 MESH_POINTS = 20_000            # surface points read from a mesh
 
@@ -90,7 +92,6 @@ def choose(rec, parts, target: Optional[dict], bbox: CoordFrame, batch_in, gen, 
            batch: int, start: float):
     """The best of ``n_samples`` top-p samples (within ``budget`` seconds)."""
     from shapedsl.geometry import GeometryError
-    from shapedsl.trainer.infer import TOP_P
     cfg = rec.cfg
     if target is None:
         target = parts_target(parts, cfg)

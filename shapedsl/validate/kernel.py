@@ -6,7 +6,7 @@ import numba
 import numpy as np
 
 from shapedsl.boxes import D, H, W, X, Y, Z  # the (n, 6) layout: size, then centre
-from shapedsl.validate import metric
+from shapedsl.validate.assignment import hungarian
 
 
 @numba.njit(cache=True)
@@ -54,9 +54,9 @@ def _cost(pred, target):
     return cost
 
 
-# the assignment (Kuhn-Munkres with potentials) is written once, on Python lists, in ``metric``;
-# numba compiles the same function here
-_hungarian = numba.njit(cache=True)(metric.hungarian)
+# the assignment (Kuhn-Munkres with potentials) is written once, on Python lists, in
+# ``assignment``; numba compiles the same function here
+_hungarian = numba.njit(cache=True)(hungarian)
 
 
 @numba.njit(cache=True)
