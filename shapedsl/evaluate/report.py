@@ -12,8 +12,8 @@ from typing import TYPE_CHECKING, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.atomic import write_atomic
 from shapedsl.evaluate.sheets import write_sheets
-from shapedsl.validate.report import write_atomic
 
 if TYPE_CHECKING:  # pragma: no cover
     from shapedsl.evaluate.records import EvalRun
@@ -181,9 +181,9 @@ def shapes_csv(rows: Sequence[dict]) -> str:
 def write_outputs(run: "EvalRun", out: Path) -> dict:
     rep = build_report(run)
     rep["sheets"] = write_sheets(run, out / "sheets")
-    write_atomic(out / "shapes.csv", shapes_csv(run.rows))
-    write_atomic(out / "table.md", markdown(rep))
-    write_atomic(out / "report.json", json.dumps(rep, indent=1, allow_nan=False) + "\n")
+    write_atomic(out / "shapes.csv", shapes_csv(run.rows), make_dirs=True)
+    write_atomic(out / "table.md", markdown(rep), make_dirs=True)
+    write_atomic(out / "report.json", json.dumps(rep, indent=1, allow_nan=False) + "\n", make_dirs=True)
     return rep
 
 

@@ -18,6 +18,7 @@ from pathlib import Path
 from typing import Callable, Optional
 
 from shapedsl import __version__
+from shapedsl.atomic import write_atomic
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.evaluate import metrics
 from shapedsl.evaluate.data import EvalInputError, HeldOut, exclude_seeds, read_source
@@ -26,7 +27,6 @@ from shapedsl.evaluate.records import EvalConfig, EvalRun, pred_parts
 from shapedsl.evaluate.report import write_outputs
 from shapedsl.evaluate.systems import (BASELINES, LLM_ONLY, MAKE_PART_BASELINE, ModelSystem, Prediction,
                                        make_part_program, system_names)
-from shapedsl.validate.report import write_atomic
 
 RUN_VERSION = 1
 
@@ -104,7 +104,7 @@ def read_progress(path: Path) -> list[dict]:
         else:
             bad = True
     if bad or (text and not text.endswith("\n")):
-        write_atomic(path, "".join(json.dumps(r) + "\n" for r in rows))
+        write_atomic(path, "".join(json.dumps(r) + "\n" for r in rows), make_dirs=True)
     return rows
 
 
@@ -244,7 +244,7 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
             pred = predict(shape)
             row.update(score(shape, pred, votes, cfg.n_points))
             row["pred_parts"] = [p.to_json() for p in pred.parts]
-            write_atomic(out / "programs" / name / f"{shape.id}.py", pred.source)
+            write_atomic(out / "programs" / name / f"{shape.id}.py", pred.source, make_dirs=True)
             row["error"] = None
         except (KeyboardInterrupt, EvalInputError):
             raise

@@ -1,14 +1,13 @@
 """Shared plumbing of the geometry stage: its errors, optional-dependency imports, validation of
-parts into a box array, and atomic file writes.
+parts into a box array.
 
 Every error here is a :class:`~shapedsl.diagnostics.ShapeDSLError`, so the ``shapedsl`` command
 prints its message and exits 1 without a traceback.
 """
 from __future__ import annotations
 
+import functools
 import importlib
-import os
-from pathlib import Path
 from types import ModuleType
 from typing import Any, Sequence
 
@@ -104,13 +103,6 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
 box_bounds = bounds  # per-box min and max corners, each (n, 3)
 
 
-def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
-    """:func:`shapedsl.atomic.write_atomic`, with its errors as :class:`GeometryError`."""
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    if not directory.is_dir():
-        raise GeometryError(f"{path}: cannot write: directory {directory} does not exist")
-    try:
-        return write_atomic(path, data)
-    except OSError as exc:
-        raise GeometryError(f"{path}: cannot write: {exc.strerror or exc}") from None
+#: The old name of ``write_atomic(path, data, error=GeometryError)``, left for shapedsl.llm's
+#: callers only (the geometry stage calls :func:`shapedsl.atomic.write_atomic` itself).
+atomic_write = functools.partial(write_atomic, error=GeometryError)

@@ -27,9 +27,10 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.atomic import write_atomic
 from shapedsl.boxes import CENTER, SIZE
 from shapedsl.geometry._common import (GeometryError, GeometryInputError, PartCountMismatchError,
-                                       atomic_write, part_boxes, require)
+                                       part_boxes, require)
 from shapedsl.values import Part
 
 DEFAULT_POWER = 2.0
@@ -205,4 +206,4 @@ def deform_file(mesh_path: str | os.PathLike, from_program: str | os.PathLike,
             data = out.export(file_type=fmt)
     except (ValueError, KeyError, NotImplementedError, ImportError) as exc:
         raise GeometryError(f"{out_path}: cannot write a '{out_path.suffix}' mesh: {exc}") from None
-    return atomic_write(out_path, data)
+    return write_atomic(out_path, data, error=GeometryError)

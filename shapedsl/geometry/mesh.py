@@ -6,7 +6,7 @@
   corner stay separate shells (manifold3d keeps every edge 2-manifold), so the union is closed
   and consistently oriented in all cases.  Each triangle remembers the part it came from.
 * :func:`part_meshes` is a closed 8-vertex, 12-triangle box per part.
-* :func:`export` writes a file atomically (:mod:`shapedsl.atomic`).  GLB and glTF get one
+* :func:`export` writes a file atomically (:func:`shapedsl.atomic.write_atomic`).  GLB and glTF get one
   node per part, named by its label (``leg``, ``leg.1``, ... when labels repeat; ``part_<i>``
   when unlabelled) and coloured by its producing function (the palette of
   :mod:`shapedsl.geometry.palette`, as in renders).  With ``union=True`` (the default) each
@@ -29,9 +29,10 @@ from typing import Any, Optional, Sequence
 
 import numpy as np
 
+from shapedsl.atomic import write_atomic
 from shapedsl.boxes import CENTER, SIZE
 from shapedsl.geometry._boolean import run_union
-from shapedsl.geometry._common import GeometryError, atomic_write, part_boxes, require
+from shapedsl.geometry._common import GeometryError, part_boxes, require
 from shapedsl.geometry.frames import FileFrame, output_frame
 from shapedsl.geometry.io import Normalization, restore_scale
 from shapedsl.geometry.palette import RGB, part_colours
@@ -230,4 +231,4 @@ def export(parts: Sequence[Part], path: str | os.PathLike, union: bool = True,
     else:
         mesh = _single(parts, union, by, isolate, colours=(fmt == "ply"), frame=frame)
         data = mesh.export(file_type=fmt) if fmt != "obj" else mesh.export(file_type="obj", include_normals=False)
-    return atomic_write(path, data)
+    return write_atomic(path, data, error=GeometryError)

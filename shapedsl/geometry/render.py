@@ -21,7 +21,8 @@ from typing import Any, Callable, Optional, Sequence
 
 import numpy as np
 
-from shapedsl.geometry._common import GeometryError, GeometryInputError, atomic_write, part_boxes, require
+from shapedsl.atomic import write_atomic
+from shapedsl.geometry._common import GeometryError, GeometryInputError, part_boxes, require
 from shapedsl.geometry.palette import BY_CHOICES, GREY, RGB, colour_key, palette_for
 from shapedsl.geometry.raster import View, fit_view, rasterise, shade
 from shapedsl.values import Part
@@ -127,7 +128,7 @@ def save_png(image: Any, path: str | os.PathLike) -> Path:
         raise GeometryError(f"{path}: renders are PNG files (use a .png name)")
     buf = io.BytesIO()
     image.save(buf, format="PNG", optimize=True)
-    return atomic_write(path, buf.getvalue())
+    return write_atomic(path, buf.getvalue(), error=GeometryError)
 
 
 def render(parts: Sequence[Part], path: str | os.PathLike, by: str = "function",

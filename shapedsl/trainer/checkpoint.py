@@ -3,14 +3,13 @@ the weights; the optimiser state lives beside it (``MODEL.pt.optim``) so the shi
 small and training can resume."""
 from __future__ import annotations
 
-import io
 import os
 from pathlib import Path
 from typing import Optional
 
 import torch
 
-from shapedsl.atomic import write_atomic
+from shapedsl.atomic import atomic_file
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.library import Library, load_library
 
@@ -26,9 +25,9 @@ class CheckpointError(ShapeDSLError):
 
 
 def atomic_save(obj, path: Path) -> None:
-    buf = io.BytesIO()
-    torch.save(obj, buf)
-    write_atomic(path, buf.getvalue(), make_dirs=True)
+    """``torch.save`` through the one atomic writer: a reader never sees half a checkpoint."""
+    with atomic_file(path, make_dirs=True) as fh:
+        torch.save(obj, fh)
 
 
 def save(path: Path, model: Recognition, tok: Tokenizer, lib: Library, library_dir: Path, state: dict,

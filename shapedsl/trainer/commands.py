@@ -8,6 +8,7 @@ from pathlib import Path
 
 import click
 
+from shapedsl.atomic import write_atomic
 from shapedsl.diagnostics import ShapeDSLError
 
 
@@ -64,7 +65,6 @@ def infer(model, shapes, out_dir, time_budget, samples, seed, library, no_png):
 
     Writes OUT/<id>.py (runs with `shapedsl run`; OUT/library.py is a copy of the model's library),
     OUT/<id>.png (input beside program, coloured by function) and OUT/results.jsonl."""
-    from shapedsl.geometry._common import atomic_write
     from shapedsl.trainer.infer import load_model
     from shapedsl.trainer.inputs import read_inputs
     try:
@@ -74,7 +74,7 @@ def infer(model, shapes, out_dir, time_budget, samples, seed, library, no_png):
         _fail(str(exc), 1 if "library" in str(exc) else 2)
     out = Path(out_dir)
     out.mkdir(parents=True, exist_ok=True)
-    atomic_write(out / "library.py", rec.library.source)
+    write_atomic(out / "library.py", rec.library.source, error=ShapeDSLError)
     failed = 0
     rows = []
     t0 = time.perf_counter()
@@ -88,7 +88,7 @@ def infer(model, shapes, out_dir, time_budget, samples, seed, library, no_png):
         try:
             res = rec.infer(item.parts, time_budget=time_budget, max_samples=samples, seed=seed,
                             shape_id=item.id, target_points=item.points)
-            atomic_write(out / f"{item.id}.py", res.source)
+            write_atomic(out / f"{item.id}.py", res.source, error=ShapeDSLError)
             from shapedsl.library import load_program
             load_program(out / f"{item.id}.py").execute()       # the written file runs
             if not no_png:
@@ -103,7 +103,7 @@ def infer(model, shapes, out_dir, time_budget, samples, seed, library, no_png):
         rows.append(row)
         click.echo(f"[{i}/{len(items)}] {item.id}: objective {res.objective:.3f}, {len(res.calls)} calls, "
                    f"{res.samples} samples in {res.seconds:.1f} s -> {out / (item.id + '.py')}", err=True)
-    atomic_write(out / "results.jsonl", "".join(json.dumps(r) + "\n" for r in rows))
+    write_atomic(out / "results.jsonl", "".join(json.dumps(r) + "\n" for r in rows), error=ShapeDSLError)
     click.echo(f"{len(rows)} programs in {time.perf_counter() - t0:.1f} s; {failed} failed", err=True)
     sys.exit(1 if failed else 0)
 

@@ -3,6 +3,7 @@ table.  Every file is written atomically (temporary file in the same directory, 
 ``os.replace``), so an interrupted run never leaves a half-written result behind."""
 from __future__ import annotations
 
+import functools
 import hashlib
 import io
 import json
@@ -10,15 +11,16 @@ import tokenize
 from pathlib import Path
 from typing import Any
 
-from shapedsl import __version__, atomic
+from shapedsl import __version__
+from shapedsl import atomic
 from shapedsl.validate.pipeline import MAKE_PART_TOKENS, ValidationResult
 
 REPORT_VERSION = 1
 
 
-def write_atomic(path: Path, text: str) -> None:
-    """Write a text output atomically (:func:`shapedsl.atomic.write_atomic`), creating its folder."""
-    atomic.write_atomic(path, text, make_dirs=True)
+#: The old name of ``shapedsl.atomic.write_atomic(path, text, make_dirs=True)``, left for
+#: shapedsl.llm's callers only (this module and shapedsl.evaluate call the one writer).
+write_atomic = functools.partial(atomic.write_atomic, make_dirs=True)
 
 
 def inputs_digest(seed_root: Path, options: Any) -> str:
@@ -212,14 +214,14 @@ def write_pictures(res: ValidationResult, out: Path, map_=map) -> list[str]:
 def write_outputs(res: ValidationResult, out: Path, digest: str, pictures: bool = True, map_=map) -> dict:
     rep = report_json(res)
     rep["inputs_digest"] = digest
-    write_atomic(out / "library.py", library_source(res))
+    atomic.write_atomic(out / "library.py", library_source(res), make_dirs=True)
     for sid in res.programs:
-        write_atomic(out / "programs" / f"{sid}.py", program_source(res, sid))
+        atomic.write_atomic(out / "programs" / f"{sid}.py", program_source(res, sid), make_dirs=True)
     if pictures:
         rep["notes"] += write_pictures(res, out, map_)
-    write_atomic(out / "report.json", json.dumps(rep, indent=1) + "\n")
+    atomic.write_atomic(out / "report.json", json.dumps(rep, indent=1) + "\n", make_dirs=True)
     return rep
 
 
 __all__ = ["EXIT_SKIPPED", "MAKE_PART_TOKENS", "console_notes", "exit_code", "inputs_digest", "library_source", "program_source", "report_json",
-           "table", "write_atomic", "write_outputs"]
+           "table", "write_outputs"]
