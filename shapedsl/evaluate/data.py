@@ -40,7 +40,7 @@ def groups_of(shape: Shape) -> frozenset[str]:
 
 
 def _held_out(shape: Shape) -> HeldOut:
-    parts = tuple(Part(*p.size, *p.center, name=p.label) for p in shape.parts)
+    parts = tuple(p.part() for p in shape.parts)
     return HeldOut(shape.id, shape.category, parts, groups_of(shape))
 
 

@@ -16,8 +16,7 @@ from collections import Counter, defaultdict
 from dataclasses import dataclass
 from typing import Iterable, Optional, Sequence
 
-import numpy as np
-
+from shapedsl import boxes
 from shapedsl.validate.metric import cost_matrix
 from shapedsl.values import Part
 
@@ -31,11 +30,6 @@ FRAME_DOF = 6
 MAKE_PART = "make_part"
 
 
-def boxes_of(parts: Sequence[Part]) -> np.ndarray:
-    """``(n, 6)`` rows (w, h, d, x, y, z), the layout of :mod:`shapedsl.validate.metric`."""
-    return np.array([p.as_tuple() for p in parts], dtype=np.float64).reshape(-1, 6)
-
-
 def match_parts(pred: Sequence[Part], target: Sequence[Part],
                 threshold: float = MATCH_THRESHOLD) -> list[tuple[int, int]]:
     """Pairs ``(i, j)`` of a one-to-one assignment of predicted part i to target part j that
@@ -44,7 +38,7 @@ def match_parts(pred: Sequence[Part], target: Sequence[Part],
     if not len(pred) or not len(target):
         return []
     from scipy.optimize import linear_sum_assignment   # validation's reference assignment
-    cost = cost_matrix(boxes_of(pred), boxes_of(target))
+    cost = cost_matrix(boxes.from_parts(pred), boxes.from_parts(target))
     rows, cols = linear_sum_assignment(cost)
     return [(int(i), int(j)) for i, j in zip(rows, cols) if cost[i, j] <= threshold]
 
@@ -163,12 +157,9 @@ def unit_box(parts: Sequence[Part], reference: Sequence[Part]) -> list[Part]:
     """``parts`` in the reference's unit-bounding-box frame: the reference's bounding box
     centred at the origin and its longest side scaled to 1 (one transform for both shapes, so
     a prediction that is off in place or size is penalised)."""
-    b = boxes_of(reference)
-    lo = (b[:, 3:] - b[:, :3] / 2).min(axis=0)
-    hi = (b[:, 3:] + b[:, :3] / 2).max(axis=0)
-    mid, s = (lo + hi) / 2, 1.0 / float((hi - lo).max())
-    return [Part(p.width * s, p.height * s, p.depth * s, (p.x_pos - mid[0]) * s, (p.y_pos - mid[1]) * s,
-                 (p.z_pos - mid[2]) * s, name=p.name, origin=p.origin) for p in parts]
+    center, scale = boxes.unit_box(*boxes.envelope(boxes.from_parts(reference)))
+    parts = list(parts)
+    return boxes.to_parts(boxes.transform(boxes.from_parts(parts), center, scale), like=parts)
 
 
 @dataclass(frozen=True)
@@ -194,4 +185,4 @@ def reconstruction(target: Sequence[Part], pred: Sequence[Part], tau: float = TA
 
 
 __all__ = ["MATCH_THRESHOLD", "ProgramStats", "Reconstruction", "Semantic", "TAU", "VOXELS", "Votes",
-           "boxes_of", "match_parts", "part_key", "program_stats", "reconstruction", "semantic", "unit_box"]
+           "match_parts", "part_key", "program_stats", "reconstruction", "semantic", "unit_box"]

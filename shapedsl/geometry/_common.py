@@ -14,7 +14,7 @@ from typing import Any, Sequence
 import numpy as np
 
 from shapedsl.atomic import write_atomic
-from shapedsl.boxes import FIELDS, SIZE, bounds
+from shapedsl.boxes import SIZE, bounds, row
 from shapedsl.diagnostics import ShapeDSLError
 
 #: How to install what the geometry stage needs beyond the core dependencies.
@@ -81,7 +81,7 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
     rows = np.empty((len(parts), 6), dtype=np.float64)
     for i, p in enumerate(parts):
         try:
-            rows[i] = [float(getattr(p, f)) for f in FIELDS]
+            rows[i] = row(p)
         except (AttributeError, TypeError, ValueError):
             raise GeometryInputError(f"{what}: item {i} is a {type(p).__name__}, not a Part "
                                      "with numeric sizes and position") from None

@@ -22,7 +22,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Optional, Sequence
 
-from shapedsl.boxes import normalisation
+from shapedsl.boxes import from_parts, normalisation, to_parts, transform, untransform
 from shapedsl.geometry._common import GeometryInputError, part_boxes
 from shapedsl.values import Part
 
@@ -58,24 +58,21 @@ def restore_scale(parts: Sequence[Part], normalization: Optional[Normalization])
     ``None`` returns the parts unchanged."""
     if normalization is None:
         return list(parts)
-    s = normalization.scale
-    cx, cy, cz = normalization.center
-    return [Part(p.width / s, p.height / s, p.depth / s, p.x_pos / s + cx, p.y_pos / s + cy,
-                 p.z_pos / s + cz, name=p.name, origin=p.origin) for p in parts]
+    parts = list(parts)
+    return to_parts(untransform(from_parts(parts), normalization.center, normalization.scale), like=parts)
 
 
 def normalise(parts: Sequence[Part]) -> tuple[list[Part], Normalization]:
     """Normalise as the seed format does (:func:`shapedsl.boxes.normalisation`: bounding box
     centred at the origin, farthest part corner at radius 1).  Returns the parts and the
     transform that restores them."""
+    parts = list(parts)
+    rows = part_boxes(parts)
     try:
-        (mx, my, mz), scale = normalisation(part_boxes(parts))
+        center, scale = normalisation(rows)
     except ValueError as exc:
         raise GeometryInputError(str(exc)) from None
-    out = [Part(p.width * scale, p.height * scale, p.depth * scale, (p.x_pos - mx) * scale,
-                (p.y_pos - my) * scale, (p.z_pos - mz) * scale, name=p.name, origin=p.origin)
-           for p in parts]
-    return out, Normalization((mx, my, mz), scale)
+    return to_parts(transform(rows, center, scale), like=parts), Normalization(center, scale)
 
 
 # ------------------------------------------------------------------ JSON

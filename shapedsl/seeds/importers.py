@@ -32,6 +32,7 @@ from shapedsl import boxes
 from shapedsl.atomic import write_atomic
 from shapedsl.boxes import normalisation
 from shapedsl.diagnostics import ShapeDSLError
+from shapedsl.values import Part
 
 Vec3 = tuple[float, float, float]
 LabelQuery = Union[str, Iterable[str], Mapping[str, int], None]
@@ -72,6 +73,15 @@ class SeedPart:
     size: Vec3
     label_path: str | None = None
     tilt_deg: float | None = None
+
+    def part(self) -> Part:
+        """The :class:`~shapedsl.values.Part` of this box, named by its label."""
+        return Part(*self.size, *self.center, name=self.label)
+
+    @classmethod
+    def of(cls, part: Any) -> "SeedPart":
+        """The box of a :class:`~shapedsl.values.Part`, labelled by its name."""
+        return cls(part.name, part.position, part.dimensions)
 
 
 @dataclass(frozen=True)

@@ -18,6 +18,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from shapedsl import boxes
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.library import Library, load_library
 from shapedsl.values import CoordFrame, Part, bounding_frame
@@ -26,6 +27,8 @@ from shapedsl.trainer.config import Config
 from shapedsl.trainer.tokenizer import BOS, PAD, TokenizeError, Tokenizer, make_part_call, seed_labels
 
 VAL_SEEDS = 1 << 31          # held-out sampler seeds are below this, training seeds above
+#: The networks see every shape in its unit box with this longest side: [-1, 1] on that axis.
+NETWORK_SIDE = 2.0
 
 
 def samplers(lib: Library) -> list[str]:
@@ -41,8 +44,9 @@ def seed_extents(library_dir: str | Path) -> list[tuple[float, float, float]]:
     for f in sorted(Path(library_dir).glob("shapes/*.json")):
         try:
             obj = json.loads(f.read_text(encoding="utf-8"))
-            parts = [Part(*p["size"], *p["center"]) for p in obj["parts"]]
-            out.append(bounding_frame(parts).dimensions)
+            parts = obj["parts"]
+            lo, hi = boxes.envelope(boxes.make([p["center"] for p in parts], [p["size"] for p in parts]))
+            out.append(tuple((hi - lo).tolist()))
         except (OSError, ValueError, KeyError, TypeError):
             continue
     return out or [(1.0, 1.0, 1.0)]
@@ -52,28 +56,26 @@ def seed_extents(library_dir: str | Path) -> list[tuple[float, float, float]]:
 def normalised_boxes(parts: Sequence[Part]) -> tuple[np.ndarray, CoordFrame, np.ndarray]:
     """Rows (w, h, d, x, y, z) with the bounding box centred and its longest side 2, ordered by
     x, then y, then z of the centre; the bounding box; its proportions (extent / longest)."""
-    boxes = np.array([p.as_tuple() for p in parts], dtype=np.float64).reshape(-1, 6)
-    bb = bounding_frame(parts)
-    scale = 2.0 / max(bb.dimensions)
-    boxes[:, 3:] = (boxes[:, 3:] - np.array(bb.position)) * scale
-    boxes[:, :3] *= scale
-    order = np.lexsort((boxes[:, 5].round(3), boxes[:, 4].round(3), boxes[:, 3].round(3)))
-    return boxes[order], bb, np.array(bb.dimensions) / max(bb.dimensions)
+    rows = boxes.from_parts(parts)
+    lo, hi = boxes.envelope(rows)
+    rows = boxes.transform(rows, *boxes.unit_box(lo, hi, NETWORK_SIDE))
+    order = np.lexsort((rows[:, boxes.Z].round(3), rows[:, boxes.Y].round(3), rows[:, boxes.X].round(3)))
+    return rows[order], bounding_frame(parts), (hi - lo) / (hi - lo).max()
 
 
 def features(parts: Sequence[Part], cfg: Config, seed: int = 0) -> dict:
     """The network input of one shape (numpy arrays; see ``collate``)."""
-    boxes, _, aspect = normalised_boxes(parts)
+    rows, _, aspect = normalised_boxes(parts)
     out = {"aspect": aspect.astype(np.float32)}
     if cfg.modality == "cuboids":
-        n = min(len(boxes), cfg.max_cuboids)
+        n = min(len(rows), cfg.max_cuboids)
         b = np.zeros((cfg.max_cuboids, 6), dtype=np.float32)
-        b[:n] = boxes[:n]
+        b[:n] = rows[:n]
         v = np.zeros(cfg.max_cuboids, dtype=bool)
         v[:n] = True
         out.update(boxes=b, valid=v)
     else:
-        norm = [Part(*row) for row in boxes]
+        norm = boxes.to_parts(rows)
         if cfg.modality == "voxels":
             from shapedsl.geometry import voxelize
             out["voxels"] = voxelize(norm, cfg.voxel_resolution)

@@ -32,8 +32,8 @@ def _record_parts(obj: dict, where: str) -> list[Part]:
     if "normalization" not in obj and "category" in obj and isinstance(obj.get("parts"), list):
         from shapedsl.seeds.importers import SeedPart, normalise
         raw = parts_from_json(obj, where).parts
-        stored, _, _ = normalise([SeedPart(p.name, p.position, p.dimensions) for p in raw])
-        return [Part(*s.size, *s.center, name=s.label) for s in stored]
+        stored, _, _ = normalise([SeedPart.of(p) for p in raw])
+        return [s.part() for s in stored]
     return parts_from_json(obj, where).parts
 
 

@@ -18,6 +18,7 @@ from typing import Optional, Sequence
 
 import numpy as np
 
+from shapedsl.boxes import from_parts
 from shapedsl.sampling import Call
 from shapedsl.validate import metric
 from shapedsl.validate.pipeline import MAKE_PART_TOKENS, Options, call_tokens
@@ -41,17 +42,13 @@ def tokens_of(call: Call) -> int:
     return MAKE_PART_TOKENS if call.function == MAKE_PART else call_tokens(call.params)
 
 
-def boxes_of(parts) -> np.ndarray:
-    return np.array([p.as_tuple() for p in parts], dtype=np.float64).reshape(-1, 6)
-
-
 class Scorer:
     """Matches calls against one target shape (memoised per call)."""
 
     def __init__(self, target_parts: Sequence, options: Options = DEFAULTS):
         from scipy.optimize import linear_sum_assignment
         self._lsa = linear_sum_assignment
-        self.target = boxes_of(target_parts)
+        self.target = from_parts(target_parts)
         self.n = len(self.target)
         self.opt = options
         self.memo: dict = {}
@@ -63,7 +60,7 @@ class Scorer:
         if key in self.memo:
             return self.memo[key]
         out = None
-        pb = boxes_of(call.parts)
+        pb = from_parts(call.parts)
         if 0 < len(pb) <= self.n:
             cost = metric.cost_matrix(pb, self.target)
             rows, cols = self._lsa(cost)
@@ -85,7 +82,7 @@ class Scorer:
         parts = [(i, p) for i, c in enumerate(calls) for p in c.parts]
         if not parts:
             return []
-        cost = metric.cost_matrix(boxes_of([p for _, p in parts]), self.target)
+        cost = metric.cost_matrix(from_parts([p for _, p in parts]), self.target)
         rows, cols = self._lsa(cost)
         got: dict[int, list] = {}
         for r, c in zip(rows, cols):

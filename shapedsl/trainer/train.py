@@ -10,6 +10,7 @@ from typing import Callable, Optional
 import numpy as np
 import torch
 
+from shapedsl.boxes import SIZE
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.library import load_library
 
@@ -29,9 +30,9 @@ def noisy(batch: dict, cfg: Config) -> dict:
     if cfg.modality != "cuboids" or cfg.cuboid_noise <= 0:
         return batch
     b = dict(batch)
-    boxes = batch["boxes"] + cfg.cuboid_noise * torch.randn_like(batch["boxes"])
-    boxes[..., :3] = boxes[..., :3].clamp(min=1e-3)
-    b["boxes"] = boxes * batch["valid"][..., None]
+    rows = batch["boxes"] + cfg.cuboid_noise * torch.randn_like(batch["boxes"])
+    rows[..., SIZE] = rows[..., SIZE].clamp(min=1e-3)
+    b["boxes"] = rows * batch["valid"][..., None]
     return b
 
 

@@ -13,10 +13,11 @@ from typing import Optional
 
 import numpy as np
 
-from shapedsl.values import CoordFrame, Part, bounding_frame
+from shapedsl import boxes
+from shapedsl.values import CoordFrame, Part
 
 from shapedsl.trainer.config import Config
-from shapedsl.trainer.data import features
+from shapedsl.trainer.data import NETWORK_SIDE
 from shapedsl.trainer.tokenizer import make_part_call
 
 UNSTRUCTURED_SAMPLES = 1000     # nucleus samples per shape when no max_samples is given
@@ -25,13 +26,8 @@ SELECT_POINTS = 1024            # points per candidate for the Chamfer choice
 MESH_POINTS = 20_000            # surface points read from a mesh
 
 
-def _normaliser(lo: np.ndarray, hi: np.ndarray):
-    centre, scale = (lo + hi) / 2, 2.0 / float(max(hi - lo))
-    return centre, scale
-
-
 def _norm_parts(parts, centre, scale) -> list[Part]:
-    return [Part(*(np.array(p.dimensions) * scale), *((np.array(p.position) - centre) * scale)) for p in parts]
+    return boxes.to_parts(boxes.transform(boxes.from_parts(parts), centre, scale))
 
 
 def voxels_from_points(points: np.ndarray, resolution: int) -> np.ndarray:
@@ -45,7 +41,7 @@ def voxels_from_points(points: np.ndarray, resolution: int) -> np.ndarray:
 def points_input(points: np.ndarray, cfg: Config, seed: int = 0):
     """``(bbox, network input, target)`` for a surface point sample in any coordinates."""
     lo, hi = points.min(axis=0), points.max(axis=0)
-    centre, scale = _normaliser(lo, hi)
+    centre, scale = boxes.unit_box(lo, hi, NETWORK_SIDE)
     norm = (points - centre) * scale
     ext = hi - lo
     bbox = CoordFrame(*(float(v) for v in ext), *(float(v) for v in centre))
@@ -62,9 +58,7 @@ def points_input(points: np.ndarray, cfg: Config, seed: int = 0):
 
 def parts_target(parts, cfg: Config, seed: int = 0) -> dict:
     from shapedsl.geometry import sample_surface, voxelize
-    bb = bounding_frame(parts)
-    lo, hi = np.array(bb.min_corner), np.array(bb.max_corner)
-    centre, scale = _normaliser(lo, hi)
+    centre, scale = boxes.unit_box(*boxes.envelope(boxes.from_parts(parts)), NETWORK_SIDE)
     norm = _norm_parts(parts, centre, scale)
     return {"points": sample_surface(norm, 4096, seed=seed), "voxels": voxelize(norm, cfg.voxel_resolution),
             "centre": centre, "scale": scale}

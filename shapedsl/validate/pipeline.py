@@ -20,6 +20,7 @@ from typing import Callable, Optional
 
 import numpy as np
 
+from shapedsl.boxes import envelope, from_bounds
 from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.library import Library, compile_library, load_library, read_file
 from shapedsl.limits import DEFAULT_LIMITS, Limits
@@ -27,7 +28,6 @@ from shapedsl.validate import executors, metric
 from shapedsl.validate.applications import Extraction, Triplet, extract
 from shapedsl.validate.paramsets import expand
 from shapedsl.validate.seeddir import SeedDir, load_seed_dir
-from shapedsl.values import bounding_frame
 
 
 @dataclass(frozen=True)
@@ -109,10 +109,9 @@ class ValidationResult:
     seconds: float = 0.0
 
 
-def _group_frame(boxes: np.ndarray) -> tuple[float, ...]:
-    from shapedsl.values import Part
-    bb = bounding_frame([Part(*(float(v) for v in row)) for row in boxes])
-    return tuple(float(v) for v in bb.as_tuple())
+def _group_frame(rows: np.ndarray) -> tuple[float, ...]:
+    """The bounding frame of a group's boxes, as one row."""
+    return tuple(from_bounds(*envelope(rows))[0].tolist())
 
 
 @dataclass

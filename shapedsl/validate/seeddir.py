@@ -67,7 +67,7 @@ def load_seed_dir(root: str | Path) -> SeedDir:
         except ShapeDSLError as exc:            # one corrupt file: reported, the others go on
             skipped.append(f"skipped shape file {exc}")
             continue
-        parts = tuple(Part(*p.size, *p.center, name=p.label) for p in shape.parts)
+        parts = tuple(p.part() for p in shape.parts)
         boxes = box_array(shape.parts)
         shapes[shape.id] = SeedShape(shape.id, shape, parts, boxes, path)
     if not shapes:
