@@ -23,6 +23,7 @@ from shapedsl.diagnostics import ShapeDSLError
 from shapedsl.evaluate import metrics
 from shapedsl.evaluate.data import EvalInputError, HeldOut, exclude_seeds, read_source
 from shapedsl.evaluate.libdir import LibraryDir, load_library_dir
+from shapedsl.evaluate.llm_only import LLMOnlySystem, check_inputs
 from shapedsl.evaluate.records import EvalConfig, EvalRun, pred_parts
 from shapedsl.evaluate.report import write_outputs
 from shapedsl.evaluate.systems import (BASELINES, LLM_ONLY, MAKE_PART_BASELINE, ModelSystem, Prediction,
@@ -60,7 +61,6 @@ def fingerprint(cfg: EvalConfig, lib: LibraryDir) -> dict:
 def baseline_inputs(cfg: EvalConfig) -> dict:
     if LLM_ONLY not in cfg.baselines:
         return {}
-    from shapedsl.evaluate.llm_only import check_inputs
     root, model = check_inputs(cfg.baseline_library, cfg.baseline_model)
     return {LLM_ONLY: {"library": str(root.resolve()), "library_sha256": _sha256(root / "library.py"),
                        "model": str(model.resolve()), "model_sha256": _sha256(model)}}
@@ -151,7 +151,6 @@ def check_config(cfg: EvalConfig) -> None:
     if cfg.model is None and not cfg.baselines:
         raise EvalInputError("nothing to evaluate: give --model MODEL.pt and/or --baseline make-part")
     if LLM_ONLY in cfg.baselines:
-        from shapedsl.evaluate.llm_only import check_inputs
         check_inputs(cfg.baseline_library, cfg.baseline_model)
     else:
         for flag, value in (("--baseline-library", cfg.baseline_library), ("--baseline-model", cfg.baseline_model)):
@@ -185,33 +184,37 @@ def prepare(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None) -
     return EvalRun(cfg, lib, shapes, excluded, system_names(cfg.model is not None, cfg.baselines))
 
 
-def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
-             model_factory: Optional[Callable[[EvalConfig], object]] = None) -> EvalRun:
-    """Score every selected shape with every system, resuming from ``OUT/progress.jsonl``, then
-    write the outputs.  ``model_factory`` (tests) builds the model system instead of
-    :class:`~shapedsl.evaluate.systems.ModelSystem`."""
-    start = time.perf_counter()
-    say = progress or (lambda s: None)
-    check_config(cfg)
+def _load_systems(cfg: EvalConfig, model_factory: Optional[Callable[[EvalConfig], object]]):
+    """The model system and the LLM-only baseline (each None when not asked for), loaded first:
+    a model that does not load fails before validation runs."""
     model = llm_only = None
-    if cfg.model is not None:      # loaded first: a model that does not load fails before validation runs
+    if cfg.model is not None:
         model = model_factory(cfg) if model_factory else ModelSystem(cfg.model, cfg.time_budget, cfg.max_samples,
                                                                       cfg.seed)
     if LLM_ONLY in cfg.baselines:
-        from shapedsl.evaluate.llm_only import LLMOnlySystem
         llm_only = LLMOnlySystem(cfg.baseline_library, cfg.baseline_model, cfg.time_budget, cfg.max_samples,
                                  cfg.seed)
-    run = prepare(cfg, progress)
-    if model is not None:
-        run.model_info = {"path": cfg.model, "modality": getattr(model, "modality", None),
-                          "library_dir": getattr(model, "library_dir", None)}
+    return model, llm_only
+
+
+def _system_table(run: EvalRun, model, llm_only) -> dict:
+    """system name -> (predict, votes), recording what each system is in ``run``."""
     systems = {MAKE_PART_BASELINE: (make_part_program, run.library.votes)}
     if model is not None:
+        run.model_info = {"path": run.config.model, "modality": getattr(model, "modality", None),
+                          "library_dir": getattr(model, "library_dir", None)}
         systems["shapedsl"] = (model.predict, run.library.votes)
     if llm_only is not None:
         llm_only.attach(run.library.seed_programs)
         systems[LLM_ONLY] = (llm_only.predict, llm_only.votes)
         run.baseline_info[LLM_ONLY] = llm_only.info()
+    return systems
+
+
+def _open_out(run: EvalRun) -> tuple[Path, Path]:
+    """Create ``OUT``, refuse results of a different evaluation there (unless ``restart``),
+    and write ``OUT/run.json``; returns ``OUT`` and its progress file."""
+    cfg = run.config
     out = Path(cfg.out)
     out.mkdir(parents=True, exist_ok=True)
     fp = fingerprint(cfg, run.library)
@@ -230,6 +233,51 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
         prog_file.unlink()
     write_atomic(run_file, json.dumps({"fingerprint": merged_fingerprint(old, fp), "config": asdict(cfg)},
                                       indent=1) + "\n")
+    return out, prog_file
+
+
+def _score_one(name: str, shape: HeldOut, systems: dict, cfg: EvalConfig, out: Path) -> dict:
+    """The progress line of one (system, shape): its scores, or a scored failure (a shape the
+    system cannot handle does not end the run)."""
+    t = time.perf_counter()
+    row = {"system": name, "id": shape.id, "category": shape.category, "parts": len(shape.parts)}
+    try:
+        predict, votes = systems[name]
+        pred = predict(shape)
+        row.update(score(shape, pred, votes, cfg.n_points))
+        row["pred_parts"] = [p.to_json() for p in pred.parts]
+        write_atomic(out / "programs" / name / f"{shape.id}.py", pred.source, make_dirs=True)
+        row["error"] = None
+    except (KeyboardInterrupt, EvalInputError):
+        raise
+    except Exception as exc:
+        msg = exc.render() if isinstance(exc, ShapeDSLError) else f"{type(exc).__name__}: {exc}"
+        row.update(FAILED)
+        if all(p.name is None for p in shape.parts):
+            row.update(recall=None, f1=None)
+        row.update(pred_parts=[], error=msg.splitlines()[0][:500] if msg else type(exc).__name__)
+    row["seconds"] = round(time.perf_counter() - t, 3)
+    return row
+
+
+def _row_line(row: dict) -> str:
+    if row["error"]:
+        return f"error: {row['error']}"
+    return f"F1 {row['f1']:.0f}  F-score {row['fscore']:.1f}  IoU {row['voxel_iou']:.1f}  {row['fns']} fns"
+
+
+def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
+             model_factory: Optional[Callable[[EvalConfig], object]] = None) -> EvalRun:
+    """Score every selected shape with every system, resuming from ``OUT/progress.jsonl``, then
+    write the outputs.  ``model_factory`` (tests) builds the model system instead of
+    :class:`~shapedsl.evaluate.systems.ModelSystem`."""
+    start = time.perf_counter()
+    say = progress or (lambda s: None)
+    check_config(cfg)
+    model, llm_only = _load_systems(cfg, model_factory)
+    run = prepare(cfg, progress)
+    systems = _system_table(run, model, llm_only)
+    out, prog_file = _open_out(run)
     wanted = {s.id for s in run.shapes}
     done = {(r["system"], r["id"]): r for r in read_progress(prog_file) if r["id"] in wanted}
     todo = [(name, s) for s in run.shapes for name in run.systems if (name, s.id) not in done]
@@ -237,32 +285,11 @@ def run_eval(cfg: EvalConfig, progress: Optional[Callable[[str], None]] = None,
         say(f"resuming: {len(done)} results already in {prog_file}, {len(todo)} to go")
     t0 = time.perf_counter()
     for k, (name, shape) in enumerate(todo, 1):
-        t = time.perf_counter()
-        row = {"system": name, "id": shape.id, "category": shape.category, "parts": len(shape.parts)}
-        try:
-            predict, votes = systems[name]
-            pred = predict(shape)
-            row.update(score(shape, pred, votes, cfg.n_points))
-            row["pred_parts"] = [p.to_json() for p in pred.parts]
-            write_atomic(out / "programs" / name / f"{shape.id}.py", pred.source, make_dirs=True)
-            row["error"] = None
-        except (KeyboardInterrupt, EvalInputError):
-            raise
-        except Exception as exc:   # a shape the system cannot handle is a scored failure, not the end of the run
-            msg = exc.render() if isinstance(exc, ShapeDSLError) else f"{type(exc).__name__}: {exc}"
-            row.update(FAILED)
-            if all(p.name is None for p in shape.parts):
-                row.update(recall=None, f1=None)
-            row.update(pred_parts=[], error=msg.splitlines()[0][:500] if msg else type(exc).__name__)
-        row["seconds"] = round(time.perf_counter() - t, 3)
+        row = _score_one(name, shape, systems, cfg, out)
         append_progress(prog_file, row)
         done[(name, shape.id)] = row
-        elapsed = time.perf_counter() - t0
-        eta = elapsed / k * (len(todo) - k)
-        what = f"error: {row['error']}" if row["error"] else (
-            f"F1 {row['f1']:.0f}  F-score {row['fscore']:.1f}  IoU {row['voxel_iou']:.1f}  "
-            f"{row['fns']} fns")
-        say(f"[{k}/{len(todo)}] {name} {shape.id}: {what}  ({row['seconds']:.1f} s; ETA {_fmt_s(eta)})")
+        eta = (time.perf_counter() - t0) / k * (len(todo) - k)
+        say(f"[{k}/{len(todo)}] {name} {shape.id}: {_row_line(row)}  ({row['seconds']:.1f} s; ETA {_fmt_s(eta)})")
     run.rows = [done[(name, s.id)] for s in run.shapes for name in run.systems]
     run.seconds = time.perf_counter() - start
     write_outputs(run, out)

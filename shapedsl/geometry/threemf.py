@@ -207,11 +207,8 @@ def _mesh(obj: ET.Element, q: dict, materials: dict[str, list[RGB]]
     return v, f, _face_rgb(obj, tris, materials)
 
 
-def read_3mf(data: bytes) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
-    """The build of a 3MF package as ``(name, vertices, faces, colours)`` meshes in shapedsl's
-    frame (y up, metres, the recorded shapedsl scale undone), every transform applied;
-    ``colours`` is (F, 3) uint8 from the base materials (grey without).  Names are made
-    unique (``name.1``...).  Raises :class:`ThreeMFError`."""
+def _model_root(data: bytes) -> ET.Element:
+    """The root element of the package's 3D model part, checked to be a 3MF core model."""
     try:
         with zipfile.ZipFile(io.BytesIO(data)) as z:
             root = ET.fromstring(_member(z, _model_part(z)))
@@ -219,7 +216,11 @@ def read_3mf(data: bytes) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]
         raise ThreeMFError(f"not a readable 3MF package ({exc})") from None
     if root.tag != f"{{{NS}}}model":
         raise ThreeMFError(f"the model part is not a 3MF core model (root {root.tag[:80]!r})")
-    q = {"m": NS}
+    return root
+
+
+def _file_frame(root: ET.Element, q: dict) -> FileFrame:
+    """The file's frame: its unit and the ``shapedsl:up`` / ``shapedsl:scale`` metadata."""
     meta = {m.get("name"): (m.text or "").strip() for m in root.findall("m:metadata", q)}
     unit = root.get("unit", "millimeter")
     if unit not in UNITS:
@@ -231,49 +232,70 @@ def read_3mf(data: bytes) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]
     up = meta.get("shapedsl:up", "z")
     if up not in ("y", "z") or not (math.isfinite(scale) and scale > 0):
         raise ThreeMFError("bad shapedsl:up / shapedsl:scale metadata")
-    frame = FileFrame(up, unit, scale)
-    objects = {o.get("id"): o for o in root.findall("m:resources/m:object", q)}
-    materials = {g.get("id", ""): [_colour(b.get("displaycolor")) for b in g.findall("m:base", q)]
-                 for g in root.findall("m:resources/m:basematerials", q)}
-    out: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]] = []
-    count = placed = 0
+    return FileFrame(up, unit, scale)
 
-    meshes: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
 
-    def place(oid: str | None, m: np.ndarray, depth: int) -> None:
-        nonlocal count, placed
-        obj = objects.get(oid)
+class _Build:
+    """The build's meshes, placed with every transform applied, within the reading limits."""
+
+    def __init__(self, root: ET.Element, q: dict) -> None:
+        self.q = q
+        self.frame = _file_frame(root, q)
+        self.objects = {o.get("id"): o for o in root.findall("m:resources/m:object", q)}
+        self.materials = {g.get("id", ""): [_colour(b.get("displaycolor")) for b in g.findall("m:base", q)]
+                          for g in root.findall("m:resources/m:basematerials", q)}
+        self.meshes: dict[str, tuple[np.ndarray, np.ndarray, np.ndarray]] = {}
+        self.out: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]] = []
+        self.count = self.placed = 0
+
+    def place(self, oid: str | None, m: np.ndarray, depth: int) -> None:
+        obj = self.objects.get(oid)
         if obj is None:
             raise ThreeMFError(f"the build refers to a missing object {oid!r}")
         if depth > MAX_DEPTH:
             raise ThreeMFError(f"components nest deeper than {MAX_DEPTH} (a cycle?)")
-        placed += 1                                 # bounded fan-out: no component bomb
-        if placed > MAX_PLACEMENTS:
+        self.placed += 1                            # bounded fan-out: no component bomb
+        if self.placed > MAX_PLACEMENTS:
             raise ThreeMFError(f"more than {MAX_PLACEMENTS} object placements")
-        if obj.find("m:mesh", q) is None:
-            for c in obj.findall("m:components/m:component", q):
-                place(c.get("objectid"), _transform(c.get("transform")) @ m, depth + 1)
+        if obj.find("m:mesh", self.q) is None:
+            for c in obj.findall("m:components/m:component", self.q):
+                self.place(c.get("objectid"), _transform(c.get("transform")) @ m, depth + 1)
             return
-        if oid not in meshes:
-            meshes[oid] = _mesh(obj, q, materials)
-        v, f, rgb = meshes[oid]
-        count += len(v) + len(f)
-        if count > MAX_ELEMENTS:
+        if oid not in self.meshes:
+            self.meshes[oid] = _mesh(obj, self.q, self.materials)
+        v, f, rgb = self.meshes[oid]
+        self.count += len(v) + len(f)
+        if self.count > MAX_ELEMENTS:
             raise ThreeMFError(f"more than {MAX_ELEMENTS} vertices, triangles and placements")
         world = np.c_[v, np.ones(len(v))] @ m
-        out.append((obj.get("name") or f"object_{oid}", frame.from_file(world[:, :3]), f, rgb))
+        self.out.append((obj.get("name") or f"object_{oid}", self.frame.from_file(world[:, :3]), f, rgb))
 
-    for item in root.findall("m:build/m:item", q):
-        place(item.get("objectid"), _transform(item.get("transform")), 0)
-    if not out:
-        raise ThreeMFError("the build holds no mesh")
+
+def _unique_names(meshes: list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]
+                  ) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """A repeated name gets ``.1``, ``.2``, ... from its second use on."""
     names: dict[str, int] = {}
     unique = []
-    for name, v, f, rgb in out:
+    for name, v, f, rgb in meshes:
         k = names.get(name, 0)
         names[name] = k + 1
         unique.append((name if k == 0 else f"{name}.{k}", v, f, rgb))
     return unique
+
+
+def read_3mf(data: bytes) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
+    """The build of a 3MF package as ``(name, vertices, faces, colours)`` meshes in shapedsl's
+    frame (y up, metres, the recorded shapedsl scale undone), every transform applied;
+    ``colours`` is (F, 3) uint8 from the base materials (grey without).  Names are made
+    unique (``name.1``...).  Raises :class:`ThreeMFError`."""
+    q = {"m": NS}
+    root = _model_root(data)
+    build = _Build(root, q)
+    for item in root.findall("m:build/m:item", q):
+        build.place(item.get("objectid"), _transform(item.get("transform")), 0)
+    if not build.out:
+        raise ThreeMFError("the build holds no mesh")
+    return _unique_names(build.out)
 
 
 __all__ = ["Object3MF", "ThreeMFError", "export_3mf", "model_xml", "read_3mf"]

@@ -49,6 +49,59 @@ def evaluate(model: Recognition, val: list[dict], dev: str, batch_size: int = 64
     return total / max(count, 1)
 
 
+def _fresh_state() -> dict:
+    return {"step": 0, "programs": 0, "seconds": 0.0, "history": [], "runs": []}
+
+
+def _resume(out: Path, lib, cfg: Config, model: Recognition, opt, dev: str) -> dict:
+    """Load the weights and optimiser state of the checkpoint at ``out`` into ``model`` and
+    ``opt`` and return its training state; refuses another library or other settings."""
+    ck = checkpoint.read(out)
+    if ck["library_hash"] != library_hash(lib):
+        raise checkpoint.CheckpointError(f"{out} was trained on a different library; use another --out")
+    if Config.from_dict(ck["config"]) != cfg:
+        raise checkpoint.CheckpointError(f"{out} was trained with different settings "
+                                         f"(its config: {ck['config']}); use the same preset or another --out")
+    model.load_state_dict(ck["model"])
+    optim_path = Path(str(out) + ".optim")
+    if optim_path.exists():
+        opt.load_state_dict(torch.load(optim_path, map_location=dev, weights_only=True))
+    return ck["state"]
+
+
+def _step(model: Recognition, opt, stream: Stream, cfg: Config, dev: str) -> float:
+    """One optimiser step on a streamed batch; returns its loss."""
+    batch, toks = collate(stream.next(cfg.batch_size), dev)
+    loss = model.loss(noisy(batch, cfg), toks)
+    opt.zero_grad(set_to_none=True)
+    loss.backward()
+    torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
+    opt.step()
+    return float(loss.detach())
+
+
+def _progress(state: dict, losses: list[float], cfg: Config, elapsed: float, run_steps: int,
+              budget: float, target: float) -> str:
+    """The progress line: step, recent loss, last validation loss, rate and time left."""
+    rate = run_steps * cfg.batch_size / elapsed
+    left = min(budget - elapsed, (target - state["step"]) * cfg.batch_size / rate if rate else math.inf)
+    val_txt = f" val {state['history'][-1][2]:.3f}" if state["history"] else ""
+    return (f"step {state['step']}  loss {np.mean(losses[-20:]):.3f}{val_txt}  {rate:.0f} programs/s  "
+            f"ETA {_fmt(left)}")
+
+
+def _end_run(state: dict, losses: list[float], cfg: Config, val_loss: Callable[[], float], run_start_step: int,
+             elapsed: float, dev: str) -> None:
+    """Close this run in ``state``: a last validation point (when steps were made since the
+    last one) and the run's record."""
+    if not state["history"] or state["history"][-1][0] != state["step"]:
+        if state["step"] > run_start_step:
+            state["history"].append([state["step"], float(np.mean(losses[-cfg.val_every:])),
+                                     val_loss(), state["programs"], state["seconds"] + elapsed])
+    state["runs"].append({"steps": state["step"] - run_start_step, "seconds": round(elapsed, 1), "device": dev})
+    state["seconds"] += elapsed
+
+
 def train(library_dir: str | Path, cfg: Config, out: str | Path, steps: Optional[int] = None,
           minutes: Optional[float] = None, resume: bool = True, log: Callable[[str], None] = print,
           save_every_s: float = 60.0) -> dict:
@@ -56,12 +109,8 @@ def train(library_dir: str | Path, cfg: Config, out: str | Path, steps: Optional
     must be given).  Resumes from ``out`` when it exists (same library and config)."""
     if steps is None and minutes is None:
         raise ShapeDSLError("give --steps or --minutes (or both)")
-    lib_dir = Path(library_dir)
-    lib_path = lib_dir / "library.py" if lib_dir.is_dir() else lib_dir
-    lib_dir = lib_path.parent
-    lib = load_library(lib_path)
-    out = Path(out)
-    dev = device()
+    lib_path = Path(library_dir) / "library.py" if Path(library_dir).is_dir() else Path(library_dir)
+    lib_dir, lib, out, dev = lib_path.parent, load_library(lib_path), Path(out), device()
     if dev == "cpu":
         torch.set_num_threads(1)      # measured: one thread beats two on a shared 2-core box
     torch.manual_seed(cfg.seed)
@@ -69,26 +118,15 @@ def train(library_dir: str | Path, cfg: Config, out: str | Path, steps: Optional
                     cfg.max_program_tokens)
     model = Recognition(cfg, len(tok)).to(dev)
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr, eps=1e-6)
-    state = {"step": 0, "programs": 0, "seconds": 0.0, "history": [], "runs": []}
+    state = _fresh_state()
     if resume and out.exists():
-        ck = checkpoint.read(out)
-        if ck["library_hash"] != library_hash(lib):
-            raise checkpoint.CheckpointError(f"{out} was trained on a different library; use another --out")
-        if Config.from_dict(ck["config"]) != cfg:
-            raise checkpoint.CheckpointError(f"{out} was trained with different settings "
-                                             f"(its config: {ck['config']}); use the same preset or another --out")
-        model.load_state_dict(ck["model"])
-        optim_path = Path(str(out) + ".optim")
-        if optim_path.exists():
-            opt.load_state_dict(torch.load(optim_path, map_location=dev, weights_only=True))
-        state = ck["state"]
+        state = _resume(out, lib, cfg, model, opt, dev)
         log(f"resuming {out} at step {state['step']}")
     log(f"{lib_path}: {len(tok)} tokens, model {n_params(model) / 1e6:.2f} M parameters, {cfg.modality} "
         f"input, device {dev}")
     val = held_out(str(lib_path), cfg, tok)
     stream = Stream(str(lib_path), cfg, tok, seed=len(state["runs"]))
-    start = time.perf_counter()
-    last_save = last_log = start
+    start = last_save = last_log = time.perf_counter()
     budget = minutes * 60 if minutes is not None else math.inf
     target = steps if steps is not None else math.inf
     run_start_step = state["step"]
@@ -96,40 +134,22 @@ def train(library_dir: str | Path, cfg: Config, out: str | Path, steps: Optional
     model.train()
     try:
         while state["step"] < target and time.perf_counter() - start < budget:
-            batch, toks = collate(stream.next(cfg.batch_size), dev)
-            loss = model.loss(noisy(batch, cfg), toks)
-            opt.zero_grad(set_to_none=True)
-            loss.backward()
-            torch.nn.utils.clip_grad_norm_(model.parameters(), cfg.grad_clip)
-            opt.step()
+            losses.append(_step(model, opt, stream, cfg, dev))
             state["step"] += 1
             state["programs"] += cfg.batch_size
-            losses.append(float(loss.detach()))
             now = time.perf_counter()
             if state["step"] % cfg.val_every == 0 or state["step"] == target:
-                v = evaluate(model, val, dev)
-                state["history"].append([state["step"], float(np.mean(losses[-cfg.val_every:])), v,
-                                         state["programs"], state["seconds"] + now - start])
+                state["history"].append([state["step"], float(np.mean(losses[-cfg.val_every:])),
+                                         evaluate(model, val, dev), state["programs"], state["seconds"] + now - start])
             if now - last_log > 10 or state["step"] == target:
                 last_log = now
-                el = now - start
-                rate = (state["step"] - run_start_step) * cfg.batch_size / el
-                left = min(budget - el, (target - state["step"]) * cfg.batch_size / rate if rate else math.inf)
-                val_txt = f" val {state['history'][-1][2]:.3f}" if state["history"] else ""
-                log(f"step {state['step']}  loss {np.mean(losses[-20:]):.3f}{val_txt}  {rate:.0f} programs/s  "
-                    f"ETA {_fmt(left)}")
+                log(_progress(state, losses, cfg, now - start, state["step"] - run_start_step, budget, target))
             if now - last_save > save_every_s:
                 last_save = now
                 _save(out, model, tok, lib, lib_dir, state, opt, start)
     finally:
         stream.close()
-    el = time.perf_counter() - start
-    if not state["history"] or state["history"][-1][0] != state["step"]:
-        if state["step"] > run_start_step:
-            state["history"].append([state["step"], float(np.mean(losses[-cfg.val_every:])),
-                                     evaluate(model, val, dev), state["programs"], state["seconds"] + el])
-    state["runs"].append({"steps": state["step"] - run_start_step, "seconds": round(el, 1), "device": dev})
-    state["seconds"] += el
+    _end_run(state, losses, cfg, lambda: evaluate(model, val, dev), run_start_step, time.perf_counter() - start, dev)
     _save(out, model, tok, lib, lib_dir, state, opt, None)
     png = loss_curve(state["history"], out.with_suffix(".loss.png"), title=f"{lib_dir.name} {cfg.modality}")
     final = state["history"][-1] if state["history"] else None

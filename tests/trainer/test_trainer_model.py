@@ -1,5 +1,6 @@
 """Encoders, decoder and checkpoints: one training step per encoder, the KV cache agrees with
-the full forward pass, a reloaded checkpoint gives identical outputs, another library is refused."""
+the full forward pass, a reloaded checkpoint gives identical outputs, another library is refused,
+training resumes from its checkpoint."""
 from __future__ import annotations
 
 from pathlib import Path
@@ -96,3 +97,19 @@ def test_checkpoint_reload_gives_identical_outputs_and_refuses_another_library(t
     (tmp_path / "junk.pt").write_bytes(b"not a checkpoint")
     with pytest.raises(checkpoint.CheckpointError, match="not a readable"):
         checkpoint.load(tmp_path / "junk.pt")
+
+
+def test_training_resumes_where_it_stopped_and_refuses_other_settings(tmp_path):
+    from shapedsl.trainer.train import train
+    cfg = tiny("cuboids").replace(n_layers=1, val_every=2)
+    out = tmp_path / "r.pt"
+    lines: list[str] = []
+    first = train(str(CHAIR), cfg, out, steps=2, log=lines.append)
+    assert first["step"] == 2 and [h[0] for h in first["history"]] == [2] and len(first["runs"]) == 1
+    assert out.exists() and Path(str(out) + ".optim").exists() and out.with_suffix(".loss.png").exists()
+    again = train(str(CHAIR), cfg, out, steps=3, log=lines.append)
+    assert any(line.startswith(f"resuming {out} at step 2") for line in lines)
+    assert again["step"] == 3 and again["programs"] == 3 * cfg.batch_size
+    assert [h[0] for h in again["history"]] == [2, 3] and [r["steps"] for r in again["runs"]] == [2, 1]
+    with pytest.raises(checkpoint.CheckpointError, match="different settings"):
+        train(str(CHAIR), cfg.replace(lr=cfg.lr * 2), out, steps=4, log=lines.append)
