@@ -1,21 +1,20 @@
 """Shared plumbing of the geometry stage: its errors, optional-dependency imports, validation of
-parts into a box array, and atomic file writes.
+parts into a box array.
 
 Every error here is a :class:`~shapedsl.diagnostics.ShapeDSLError`, so the ``shapedsl`` command
 prints its message and exits 1 without a traceback.
 """
 from __future__ import annotations
 
+import functools
 import importlib
-import os
-from pathlib import Path
 from types import ModuleType
 from typing import Any, Sequence
 
 import numpy as np
 
 from shapedsl.atomic import write_atomic
-from shapedsl.boxes import FIELDS, SIZE, bounds
+from shapedsl.boxes import SIZE, bounds, row
 from shapedsl.diagnostics import ShapeDSLError
 
 #: How to install what the geometry stage needs beyond the core dependencies.
@@ -82,7 +81,7 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
     rows = np.empty((len(parts), 6), dtype=np.float64)
     for i, p in enumerate(parts):
         try:
-            rows[i] = [float(getattr(p, f)) for f in FIELDS]
+            rows[i] = row(p)
         except (AttributeError, TypeError, ValueError):
             raise GeometryInputError(f"{what}: item {i} is a {type(p).__name__}, not a Part "
                                      "with numeric sizes and position") from None
@@ -104,13 +103,6 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
 box_bounds = bounds  # per-box min and max corners, each (n, 3)
 
 
-def atomic_write(path: str | os.PathLike, data: bytes | str) -> Path:
-    """:func:`shapedsl.atomic.write_atomic`, with its errors as :class:`GeometryError`."""
-    path = Path(path)
-    directory = path.parent if str(path.parent) else Path(".")
-    if not directory.is_dir():
-        raise GeometryError(f"{path}: cannot write: directory {directory} does not exist")
-    try:
-        return write_atomic(path, data)
-    except OSError as exc:
-        raise GeometryError(f"{path}: cannot write: {exc.strerror or exc}") from None
+#: The old name of ``write_atomic(path, data, error=GeometryError)``, left for shapedsl.llm's
+#: callers only (the geometry stage calls :func:`shapedsl.atomic.write_atomic` itself).
+atomic_write = functools.partial(write_atomic, error=GeometryError)
