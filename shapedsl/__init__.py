@@ -60,6 +60,8 @@ MOVED = {
 class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
     """Finds the old name of a moved module and hands back the module under its new name."""
 
+    _specs: dict = {}
+
     def find_spec(self, fullname, path=None, target=None):
         old = fullname[len(__name__) + 1:] if fullname.startswith(__name__ + ".") else None
         if old not in MOVED:
@@ -70,10 +72,13 @@ class _MovedModuleFinder(importlib.abc.MetaPathFinder, importlib.abc.Loader):
         new = __name__ + "." + MOVED[spec.name[len(__name__) + 1:]]
         warnings.warn(f"{spec.name} moved to {new} (see CHANGELOG.md); the old name will go",
                       DeprecationWarning, stacklevel=2)
-        return importlib.import_module(new)
+        module = importlib.import_module(new)
+        self._specs[id(module)] = module.__spec__
+        return module
 
     def exec_module(self, module):
-        pass
+        # the import system sets __spec__ to the old name's spec: the module keeps its own
+        module.__spec__ = self._specs.pop(id(module), module.__spec__)
 
 
 if not any(isinstance(f, _MovedModuleFinder) for f in sys.meta_path):

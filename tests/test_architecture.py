@@ -118,7 +118,7 @@ def test_a_moved_module_imports_from_its_old_name(old):
     with warnings.catch_warnings(record=True) as caught:
         warnings.simplefilter("always")
         module = importlib.import_module("shapedsl." + old)
-    assert module is target
+    assert module is target and module.__spec__.name == new     # the module keeps its own spec
     assert any(issubclass(w.category, DeprecationWarning) and new in str(w.message) for w in caught)
 
 

@@ -6,14 +6,12 @@ prints its message and exits 1 without a traceback.
 """
 from __future__ import annotations
 
-import functools
 import importlib
 from types import ModuleType
 from typing import Any, Sequence
 
 import numpy as np
 
-from shapedsl.atomic import write_atomic
 from shapedsl.boxes import SIZE, bounds, row
 from shapedsl.diagnostics import ShapeDSLError
 
@@ -103,6 +101,3 @@ def part_boxes(parts: Sequence[Any], what: str = "shape") -> np.ndarray:
 box_bounds = bounds  # per-box min and max corners, each (n, 3)
 
 
-#: The old name of ``write_atomic(path, data, error=GeometryError)``, left for shapedsl.llm's
-#: callers only (the geometry stage calls :func:`shapedsl.atomic.write_atomic` itself).
-atomic_write = functools.partial(write_atomic, error=GeometryError)

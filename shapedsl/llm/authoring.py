@@ -32,6 +32,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+from shapedsl.atomic import write_atomic
 from shapedsl.llm.parse import extract_code
 
 MODELS = {"default": "authored-reasoning", "apps_extra": "authored-fast", "describe": "authored-vlm"}
@@ -225,7 +226,6 @@ def author(example: Path, k_apps: int = 5, k_impls: int = 4) -> dict:
     from shapedsl.llm.client import ClientConfig, LLMClient
     from shapedsl.llm.pipeline import run_design
     from shapedsl.llm.run import STAGES, Models, Run, Settings
-    from shapedsl.validate.report import write_atomic
     example = Path(example)
     cassettes = example / "cassettes"
     shutil.rmtree(cassettes, ignore_errors=True)
@@ -237,8 +237,8 @@ def author(example: Path, k_apps: int = 5, k_impls: int = 4) -> dict:
         summary = run_design(r, example / "design.md", example / "shapes", STAGES, echo=print)
         r.client.usage.by_stage.clear()          # the LLM-only baseline (design --baseline)
         run_design(r, example / "design.md", None, ("interface", "baseline"), echo=print)
-    write_atomic(cassettes / "config.toml", CASSETTE_CONFIG)
-    write_atomic(cassettes / "README.md", README.format(category=example.name))
+    write_atomic(cassettes / "config.toml", CASSETTE_CONFIG, make_dirs=True)
+    write_atomic(cassettes / "README.md", README.format(category=example.name), make_dirs=True)
     return summary
 
 

@@ -33,7 +33,7 @@ import threading
 from pathlib import Path
 from typing import Any, Optional
 
-from shapedsl.validate.report import write_atomic
+from shapedsl.atomic import write_atomic
 
 KEY_VERSION = 1
 BLOB_MIN = 400
@@ -83,9 +83,7 @@ def request_key(model: str, messages: list[dict], params: dict) -> str:
 
 
 def _write_bytes(path: Path, data: bytes) -> None:
-    from shapedsl.geometry._common import atomic_write
-    path.parent.mkdir(parents=True, exist_ok=True)
-    atomic_write(path, data)
+    write_atomic(path, data, make_dirs=True)
 
 
 def _gz(text: str) -> bytes:
@@ -178,7 +176,7 @@ class Cassette:
             entry = {"tag": tag, "key": key, "request": request, "response": stored}
             name = f"{_SAFE.sub('_', tag)[:80]}.{key[:12]}.json"
             path = self.root / name
-            write_atomic(path, json.dumps(entry, indent=1, ensure_ascii=False) + "\n")
+            write_atomic(path, json.dumps(entry, indent=1, ensure_ascii=False) + "\n", make_dirs=True)
             self._by_key[key] = path
             self._by_tag.setdefault(tag, []).append(path)
 

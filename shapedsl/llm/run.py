@@ -16,7 +16,7 @@ from pathlib import Path
 from typing import Callable, Iterable, Optional
 
 from shapedsl.llm.client import LLMClient, Reply
-from shapedsl.validate.report import write_atomic
+from shapedsl.atomic import write_atomic
 
 STAGES = ("describe", "interface", "applications", "implementations", "validate", "sampler")
 
@@ -89,11 +89,12 @@ class Run:
             return None              # a damaged record: redo the item
 
     def record(self, stage: str, item: str, data: dict) -> None:
-        write_atomic(self.record_path(stage, item), json.dumps(data, indent=1, sort_keys=True) + "\n")
+        write_atomic(self.record_path(stage, item), json.dumps(data, indent=1, sort_keys=True) + "\n",
+                     make_dirs=True)
 
     def write(self, rel: str, text: str) -> Path:
         path = self.out / rel
-        write_atomic(path, text)
+        write_atomic(path, text, make_dirs=True)
         return path
 
     # ------------------------------------------------------------------ calls

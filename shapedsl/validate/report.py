@@ -3,7 +3,6 @@ table.  Every file is written atomically (temporary file in the same directory, 
 ``os.replace``), so an interrupted run never leaves a half-written result behind."""
 from __future__ import annotations
 
-import functools
 import hashlib
 import io
 import json
@@ -18,9 +17,6 @@ from shapedsl.validate.pipeline import MAKE_PART_TOKENS, ValidationResult
 REPORT_VERSION = 1
 
 
-#: The old name of ``shapedsl.atomic.write_atomic(path, text, make_dirs=True)``, left for
-#: shapedsl.llm's callers only (this module and shapedsl.evaluate call the one writer).
-write_atomic = functools.partial(atomic.write_atomic, make_dirs=True)
 
 
 def inputs_digest(seed_root: Path, options: Any) -> str:
