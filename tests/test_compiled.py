@@ -1,4 +1,4 @@
-"""The compiled reference path (shapedsl.backends.compiled.compiler) equals the interpreter, outcome by outcome:
+"""The compiled path (shapedsl.backends.compiled.compiler) equals the interpreter, outcome by outcome:
 every part field (repr, so int vs float and float bits count), the error type, message and
 span, and which limit fires, on the corpus, every example library and proposal, and
 hypothesis-generated programs."""

@@ -1,5 +1,5 @@
 """Interpreter edges where CPython's behaviour had to be decided (issue 15): each case under the
-reference interpreter and the compiled reference path, against CPython where CPython ends."""
+reference interpreter and the compiled path, against CPython where CPython ends."""
 import pytest
 
 import shapedsl

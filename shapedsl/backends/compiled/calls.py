@@ -1,4 +1,4 @@
-"""Calls in the compiled reference path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler` emits
+"""Calls in the compiled path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler` emits
 a call of a built-in, a method, a random function, ``Part``/``CoordFrame``, a top-level user
 function (bound statically with the interpreter's ``bind_args``; ``make_part``-like helpers
 inlined) or any other callable value (the interpreter's ``call_value``).  Every fast path here

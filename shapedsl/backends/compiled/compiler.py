@@ -1,4 +1,4 @@
-"""The compiled reference path: Python source generated from the checked IR, one function at a time.
+"""The compiled path: Python source generated from the checked IR, one function at a time.
 
 The tree-walking interpreter (``shapedsl.runtime.interp``) stays the specification; this module turns a
 top-level :class:`~shapedsl.runtime.interp.UserFunction` into a Python function that does exactly what

@@ -1,4 +1,4 @@
-"""Comprehensions in the compiled reference path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler`
+"""Comprehensions in the compiled path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler`
 emits a list, dict or generator comprehension as a nested Python function (its own scope, as in
 CPython and the interpreter), each item charged a loop turn; a generator expression a built-in
 consumes whole at once can be collected eagerly with ``iterate``'s per-item charge.

@@ -1,4 +1,4 @@
-"""Operators in the compiled reference path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler`
+"""Operators in the compiled path: how :class:`shapedsl.backends.compiled.compiler.FunctionCompiler`
 emits arithmetic, unary operators, comparisons and ``and``/``or`` as ``apply`` and the
 interpreter compute them (CPython's own operator where that is provably the same), a mixin.
 """

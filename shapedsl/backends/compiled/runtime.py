@@ -1,4 +1,4 @@
-"""Run time of the compiled reference path: the runtime object, the per-function cache, the
+"""Run time of the compiled path: the runtime object, the per-function cache, the
 namespace generated code sees.
 
 :class:`CompiledRuntime` *is* an :class:`~shapedsl.runtime.interp.Interpreter` (same budget, limits,

@@ -1,4 +1,4 @@
-"""The specialised entry of the compiled reference path (:class:`shapedsl.backends.compiled.compiler.FunctionCompiler`'s
+"""The specialised entry of the compiled path (:class:`shapedsl.backends.compiled.compiler.FunctionCompiler`'s
 kind tracking, a mixin).
 
 A top-level function with float, int, str or frame parameters is emitted twice: the generic
