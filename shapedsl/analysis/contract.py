@@ -169,7 +169,7 @@ def _part_calls(fn: ir.FunctionDef, ft: FunctionTypes) -> list[Diagnostic]:
             if not ok:
                 out.append(error("SD706", arg.span, f"argument '{pname}' of {fname}() is {_a(t)}, not {want}",
                                  "make_part(part_name, width, height, depth, x_pos, y_pos, z_pos)"))
-            elif pname in ("width", "height", "depth"):
+            elif pname in FIELDS[:3]:               # the sizes
                 v = _literal_number(arg)
                 if v is not None and not (math.isfinite(v) and v > 0):
                     out.append(error("SD708", arg.span, f"{_label(node, bound, index)} has {pname} = {v!r}, "

@@ -19,7 +19,7 @@ def part_list(shape: Shape) -> str:
 
 
 def parts_of(shape: Shape) -> list[Part]:
-    return [Part(*p.size, *p.center, name=p.label) for p in shape.parts]
+    return [p.part() for p in shape.parts]
 
 
 def data_url(shape: Shape, size: int = 256) -> str:
