@@ -13,6 +13,8 @@ import numpy as np
 from numba import njit, types
 from numba.typed import List
 
+from shapedsl.steps import ITEM
+
 PART_T = types.UniTuple(types.float64, 6)
 INT_MAX = 9223372036854775807
 INT_MIN = -9223372036854775808
@@ -464,7 +466,7 @@ def plist_extend(lst, other, st):
 
 @njit(cache=True)
 def plist_extend_charged(lst, other, st):
-    st[0] += len(other)
+    st[0] += ITEM * len(other)
     plist_extend(lst, other, st)
     return None
 
@@ -490,7 +492,7 @@ def plist_slice(lst, lo, has_lo, hi, has_hi, st):
     if b < a:
         b = a
     grow(b - a, st)
-    st[0] += b - a
+    st[0] += ITEM * (b - a)
     return lst[a:b]
 
 

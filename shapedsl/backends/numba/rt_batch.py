@@ -10,6 +10,7 @@ import numpy as np
 from numba import njit
 
 from shapedsl.backends.numba.rt import grow, redo
+from shapedsl.steps import ITEM
 
 
 @njit(cache=True)
@@ -86,7 +87,7 @@ def sink_append(buf, base, k, p, st):
 @njit(cache=True)
 def sink_extend(buf, base, k, other, st):
     """``parts.extend(other)``: charged and bounded as ``plist_extend_charged``."""
-    st[0] += len(other)
+    st[0] += ITEM * len(other)
     return sink_concat(buf, base, k, other, st)
 
 

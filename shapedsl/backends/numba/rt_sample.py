@@ -22,6 +22,7 @@ from numba import njit, types
 
 from shapedsl.backends.numba import nbrandom as NR
 from shapedsl.backends.numba.rt import grow, isub, tup_get
+from shapedsl.steps import ITEM
 
 SPART_T = types.UniTuple(types.float64, 10)
 ORIGIN = 8      # st[ORIGIN]: the library function parts are made under (-1: none)
@@ -73,14 +74,14 @@ def rnd_uniform_ii(rs, a, b):
 def rnd_pick(seq, rs, st):
     """``choice(seq)`` of a list: charged ``len(seq)`` steps, as the interpreter does."""
     n = len(seq)
-    st[0] += n
+    st[0] += ITEM * n
     return seq[NR.choice(rs, n)]
 
 
 @njit(cache=True)
 def rnd_tpick(t, rs, st):
     n = len(t)
-    st[0] += n
+    st[0] += ITEM * n
     return tup_get(t, NR.choice(rs, n))
 
 
@@ -88,7 +89,7 @@ def rnd_tpick(t, rs, st):
 def _charge_draws(seq, k, st):
     """What ``_rng_method`` does before ``choices``/``sample``: charge ``len(seq)`` steps, and
     fail on a k past the list limit."""
-    st[0] += len(seq)
+    st[0] += ITEM * len(seq)
     if k > st[6]:
         raise RuntimeError("list_length")
 
@@ -204,7 +205,7 @@ def mkpart_sn(name, w, h, d, x, y, z, mask, st):
 @njit(cache=True)
 def rnd_shuffle(lst, rs, st):
     """``shuffle(x)`` of a list, in place: charged ``len(x)``; CPython's swaps."""
-    st[0] += len(lst)
+    st[0] += ITEM * len(lst)
     for i in range(len(lst) - 1, 0, -1):
         j = NR.randbelow(rs, i + 1)
         a = lst[i]
