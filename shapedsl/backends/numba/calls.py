@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import sys
 
-from shapedsl import ir
+from shapedsl import ir, steps
 from shapedsl.ir import Scope
 from shapedsl.analysis.lattice import FLOAT
 from shapedsl.backends.numba.random_calls import random_call
@@ -37,14 +37,15 @@ class CallGen:
             if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
                 args = self._bind(node, ("part_name", "width", "height", "depth", "x_pos", "y_pos", "z_pos"))
                 if self.mod.sampler:
-                    return f"chg({sampler_part(self, args[1:], args[0], node, label_first=True)}, st, 2)", "P"
+                    part = sampler_part(self, args[1:], args[0], node, label_first=True)
+                    return f"chg({part}, st, {steps.CALL_RETURN})", "P"
                 label = self._name_arg(args[0], node)
                 nums = [self.number(a) for a in args[1:]]
                 # make_part costs what the interpreter charges: one call + its return statement
                 part = f"mkpart({', '.join(nums)}, st)"
                 if label is not None:           # the name's fields run first, as arguments do
                     part = f"second({label}, {part})"
-                return f"chg({part}, st, 2)", "P"
+                return f"chg({part}, st, {steps.CALL_RETURN})", "P"
             if getattr(value, "defn", None) is not None and f.id in self.mod.lib.module.functions:
                 return self._user_call(node, value.defn)
         raise Unsupported(f"call of {f.id}", node.span)
@@ -82,54 +83,73 @@ class CallGen:
                 and isinstance(args[0], ir.Comprehension) and args[0].kind is ir.CompKind.GEN:
             return self._consume(name, args[0])
         if name == "Part":
-            names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
-            kws = [k for k in node.keywords if k.name == "name"]
-            stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
-            if kws and not isinstance(kws[0].value, ir.Const) and node.keywords[-1] is not kws[0]:
-                raise Unsupported("Part(name=...) before other keyword arguments", node.span)
-            if self.mod.sampler:
-                return sampler_part(self, self._bind(stripped, names), kws[0].value if kws else None, node), "P"
-            label = self._name_arg(kws[0].value, node) if kws else None
-            nums = [self.number(a) for a in self._bind(stripped, names)]
-            part = f"mkpart({', '.join(nums)}, st)"
-            return (f"first({part}, {label})" if label is not None else part), "P"
+            return self._part(node)
         if name == "CoordFrame":
-            fields = self._bind(node, ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))
-            nums = [self.number(a) for a in fields]
-            # CPython keeps the fields as given: a frame of floats only where every field is one
-            floats = all(self.ft.of(a) == FLOAT for a in fields)
-            if self.mod.sampler:
-                return f"mkframe_s({', '.join(nums)}, st)", "F" if floats else "Fn"
-            return f"({', '.join(nums)})", "F" if floats else "Fn"
+            return self._frame(node)
         if node.keywords:
             raise Unsupported(f"{name}() with keyword arguments", node.span)
         if name == "round" and len(args) == 2:
             return self._round_digits(node)
         codes = [self.expr(a) for a in args]
         if name in ("min", "max") and len(codes) >= 2 and all(t in NUM for _, t in codes):
-            t = self.infer_of(node, f"{name}()")
-            if t not in NUM:
-                raise Unsupported(f"{name}() that shapedsl.analysis.typeinfer types as {t}", node.span)
-            fn = "pmax2" if name == "max" else "pmin2"
-            acc = store_convert(codes[0][0], codes[0][1], t)
-            for c, ct in codes[1:]:
-                acc = f"{fn}({acc}, {store_convert(c, ct, t)})"
-            return f"chg({acc}, st, {len(codes)})", t
+            return self._extreme_of_arguments(node, name, codes)
         if len(codes) != 1:
             raise Unsupported(f"{name}() with {len(codes)} arguments", node.span)
         (c, t), = codes
         if name == "len" and (elem_of(t) is not None or t == EMPTY):
             return f"np.int64(len({c}))", "i"
         if name in ("sum", "min", "max") and elem_of(t) in NUM:
-            et = elem_of(t)
-            if name == "sum" and sys.version_info >= (3, 12) and et != "i":
-                raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", node.span)
-            rt = ("i" if et in ("i", "b") else et) if name == "sum" else et
-            fn = "seq_sum_int" if name == "sum" and rt == "i" else f"seq_{name}"     # int sums are checked
-            code = f"chg({fn}({c}), st, len({c}))"
-            return (f"nx({code}, st)" if rt == "n" else code), rt
+            return self._fold_sequence(node, name, c, t)
         if t not in NUM:
             raise Unsupported(f"{name}() of {t}", node.span)
+        return self._numeric_builtin(node, name, c, t)
+
+    def _part(self, node) -> tuple[str, str]:
+        """``Part(w, h, d, x, y, z, name=...)``: the name's fields run where CPython runs them."""
+        names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
+        kws = [k for k in node.keywords if k.name == "name"]
+        stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
+        if kws and not isinstance(kws[0].value, ir.Const) and node.keywords[-1] is not kws[0]:
+            raise Unsupported("Part(name=...) before other keyword arguments", node.span)
+        if self.mod.sampler:
+            return sampler_part(self, self._bind(stripped, names), kws[0].value if kws else None, node), "P"
+        label = self._name_arg(kws[0].value, node) if kws else None
+        nums = [self.number(a) for a in self._bind(stripped, names)]
+        part = f"mkpart({', '.join(nums)}, st)"
+        return (f"first({part}, {label})" if label is not None else part), "P"
+
+    def _frame(self, node) -> tuple[str, str]:
+        fields = self._bind(node, ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))
+        nums = [self.number(a) for a in fields]
+        # CPython keeps the fields as given: a frame of floats only where every field is one
+        floats = all(self.ft.of(a) == FLOAT for a in fields)
+        if self.mod.sampler:
+            return f"mkframe_s({', '.join(nums)}, st)", "F" if floats else "Fn"
+        return f"({', '.join(nums)})", "F" if floats else "Fn"
+
+    def _extreme_of_arguments(self, node, name: str, codes: list) -> tuple[str, str]:
+        """``min(a, b, ...)`` / ``max(...)`` of numbers: an item charged per argument."""
+        t = self.infer_of(node, f"{name}()")
+        if t not in NUM:
+            raise Unsupported(f"{name}() that shapedsl.analysis.typeinfer types as {t}", node.span)
+        fn = "pmax2" if name == "max" else "pmin2"
+        acc = store_convert(codes[0][0], codes[0][1], t)
+        for c, ct in codes[1:]:
+            acc = f"{fn}({acc}, {store_convert(c, ct, t)})"
+        return f"chg({acc}, st, {steps.ITEM * len(codes)})", t
+
+    def _fold_sequence(self, node, name: str, c: str, t) -> tuple[str, str]:
+        """``sum`` / ``min`` / ``max`` of a list of numbers: an item charged per element."""
+        et = elem_of(t)
+        if name == "sum" and sys.version_info >= (3, 12) and et != "i":
+            raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", node.span)
+        rt = ("i" if et in ("i", "b") else et) if name == "sum" else et
+        fn = "seq_sum_int" if name == "sum" and rt == "i" else f"seq_{name}"     # int sums are checked
+        code = f"chg({fn}({c}), st, {steps.ITEM} * len({c}))"
+        return (f"nx({code}, st)" if rt == "n" else code), rt
+
+    def _numeric_builtin(self, node, name: str, c: str, t) -> tuple[str, str]:
+        """abs, round, int, float and bool of one number."""
         if name == "abs":
             return (f"iabs({conv(c, t, 'i')})", "i") if t in ("i", "b") else (f"abs({c})", t)
         if name == "round":

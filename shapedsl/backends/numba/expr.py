@@ -5,10 +5,11 @@ from __future__ import annotations
 import re
 import sys
 
-from shapedsl import ir
+from shapedsl import ir, steps
 from shapedsl.ir import Scope
 from shapedsl.ops import Op
 from shapedsl.backends.numba.calls import CallGen
+from shapedsl.backends.numba.iteration import IterGen
 from shapedsl.backends.numba.trace import fstring_name
 from shapedsl.backends.numba.ops import INT_RESULT, NB_OPS
 from shapedsl.backends.numba.types import (
@@ -25,7 +26,7 @@ _N_GUARDED = (Op.ADD, Op.SUB, Op.MUL, Op.FLOORDIV, Op.MOD, Op.POW)
 
 
 
-class ExprGen(CallGen):
+class ExprGen(CallGen, IterGen):
     """Expression emission; needs ``self.mod``, ``self.scopes``, ``self.types``, ``emit`` and ``local``."""
 
     # ------------------------------------------------------------ expressions
@@ -176,7 +177,7 @@ class ExprGen(CallGen):
                                ("    if x != x:\n        redo(st)\n" if xt in NUM else "") +
                                f"    return {' or '.join(tests) or 'False'}\n")
         items = "(" + "".join(c + ", " for c, _ in elts) + ")"
-        return f"chg({name}({x}, {items}, st), st, {len(elts)})"
+        return f"chg({name}({x}, {items}, st), st, {steps.ITEM * len(elts)})"
 
     def _eq(self, a, at, b, bt, span) -> str:
         if at in NUM and bt in NUM:
@@ -356,15 +357,7 @@ class ExprGen(CallGen):
                 code, et = self.iteration(gen.iter, gen.span)    # the first in the enclosing scope
                 if i == 0:
                     self.scopes.append(scope)
-                item = self.fresh("it")
-                self.emit(f"for {item} in {code}:")
-                self.indent += 1
-                self.emit("st[0] += 1")
-                self.emit("check_steps(st)")
-                self.store(gen.target, item, et)
-                for cond in gen.ifs:
-                    self.emit(f"if not {self.test(cond)}:")
-                    self.emit("    continue")
+                self.clause_loop(gen, code, et)
             code, t = self.expr(node.elt)
             if t in ("N", EMPTY) or isinstance(t, str) and t.startswith("D:"):
                 raise Unsupported(f"comprehension of {t}", node.span)
@@ -383,8 +376,8 @@ class ExprGen(CallGen):
 
     def _consume(self, name: str, gen: ir.Comprehension) -> tuple[str, str]:
         """sum/min/max/any/all over a generator expression, as one loop (any/all stop early,
-        as CPython's do).  Charges what the interpreter charges: a step per item produced by
-        the generator, and one more per item the built-in consumes."""
+        as CPython's do).  Charges what the interpreter charges: a loop turn per item produced
+        by the generator, and an item per item the built-in consumes."""
         if self.conditional:
             raise Unsupported("generator expression inside a conditional expression", gen.span)
         if len(gen.generators) != 1:
@@ -399,47 +392,17 @@ class ExprGen(CallGen):
         self.scopes.append(scope)
         saved_indent = self.indent
         try:
-            item = self.fresh("it")
-            self.emit(f"for {item} in {code}:")
-            self.indent += 1
-            self.emit("st[0] += 1")
-            self.emit("check_steps(st)")
-            self.store(clause.target, item, et)
-            for cond in clause.ifs:
-                self.emit(f"if not {self.test(cond)}:")
-                self.emit("    continue")
-            self.emit("st[0] += 1")           # the consuming built-in's own step for this item
+            self.clause_loop(clause, code, et)
+            self.charge(steps.ITEM)           # the consuming built-in's own step for this item
             if name in ("any", "all"):
-                t = self.test(gen.elt)
-                self.emit(f"if {'' if name == 'any' else 'not '}{t}:")
-                self.emit(f"    {seen} = True")
-                self.emit("    break")
-                self.indent = saved_indent
-                return (f"{seen}" if name == "any" else f"(not {seen})"), "b"
+                return self._consume_test(name, gen, seen)
             v, vt = self.expr(gen.elt)
             if vt not in NUM:
                 raise Unsupported(f"{name}() of {vt} values", gen.span)
             if name == "sum":
-                if vt not in ("i", "b") and sys.version_info >= (3, 12):
-                    raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", gen.span)
-                if vt in ("i", "b"):
-                    self.emit(f"{acc} = iadd({acc}, {conv(v, vt, 'i')})")
-                    rt = "i"
-                else:
-                    self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = 0.0")
-                    self.emit(f"{acc} = {acc} + {v}")
-                    rt = "n"                # an empty sum is the int 0
+                rt = self._consume_sum(acc, init_at, v, vt, gen.span)
             else:
-                rt = "i" if vt == "b" else vt
-                init = "0" if rt == "i" else "0.0"
-                self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = {init}")
-                cmp = ">" if name == "max" else "<"
-                val = conv(v, vt, rt) if vt != rt else v
-                tmp = self.fresh("v")
-                self.emit(f"{tmp} = {val}")
-                self.emit(f"if not {seen} or {tmp} {cmp} {acc}:")
-                self.emit(f"    {acc} = {tmp}")
-                self.emit(f"    {seen} = True")
+                rt = self._consume_extreme(name, acc, seen, init_at, v, vt)
         finally:
             self.indent = saved_indent
             if scope in self.scopes:
@@ -449,17 +412,35 @@ class ExprGen(CallGen):
             self.emit("    raise ValueError()")
         return acc, rt
 
-    def _range_args(self, it, span) -> list[str]:
-        if not (isinstance(it, ir.Call) and isinstance(it.func, ir.Name) and it.func.id == "range"
-                and it.func.scope is Scope.BUILTIN and 1 <= len(it.args) <= 3 and not it.keywords):
-            raise Unsupported("iteration over something other than range()", span)
-        args = []
-        for a in it.args:
-            code, t = self.expr(a)
-            if t == "f":
-                self.emit("raise TypeError()")   # range() of a float: CPython's TypeError
-                return ["0"] * len(it.args)
-            if t not in ("i", "b"):
-                raise Unsupported("range() of a value that may be a float", a.span)
-            args.append(conv(code, t, "i"))
-        return args
+    def _consume_test(self, name: str, gen: ir.Comprehension, seen: str) -> tuple[str, str]:
+        """any/all: the loop stops at the first item that decides."""
+        t = self.test(gen.elt)
+        self.emit(f"if {'' if name == 'any' else 'not '}{t}:")
+        self.emit(f"    {seen} = True")
+        self.emit("    break")
+        return (f"{seen}" if name == "any" else f"(not {seen})"), "b"
+
+    def _consume_sum(self, acc: str, init_at: int, v: str, vt: str, span) -> str:
+        """sum: ints added exactly (checked for int64), floats as CPython < 3.12 adds them."""
+        if vt not in ("i", "b") and sys.version_info >= (3, 12):
+            raise Unsupported("sum() of floats (CPython 3.12+ sums with compensation)", span)
+        if vt in ("i", "b"):
+            self.emit(f"{acc} = iadd({acc}, {conv(v, vt, 'i')})")
+            return "i"
+        self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = 0.0")
+        self.emit(f"{acc} = {acc} + {v}")
+        return "n"                          # an empty sum is the int 0
+
+    def _consume_extreme(self, name: str, acc: str, seen: str, init_at: int, v: str, vt: str) -> str:
+        """min/max: the first of equal items is kept, as CPython keeps it."""
+        rt = "i" if vt == "b" else vt
+        init = "0" if rt == "i" else "0.0"
+        self.lines[init_at] = self.lines[init_at].replace(f"{acc} = 0", f"{acc} = {init}")
+        cmp = ">" if name == "max" else "<"
+        val = conv(v, vt, rt) if vt != rt else v
+        tmp = self.fresh("v")
+        self.emit(f"{tmp} = {val}")
+        self.emit(f"if not {seen} or {tmp} {cmp} {acc}:")
+        self.emit(f"    {acc} = {tmp}")
+        self.emit(f"    {seen} = True")
+        return rt
