@@ -4,7 +4,9 @@ float and the last bit of a float count) or the CPython exception class name."""
 from __future__ import annotations
 
 import math
+import os
 import random
+import zlib
 
 import shapedsl
 from shapedsl.check import probes as probe_values
@@ -13,6 +15,17 @@ from shapedsl.library import NO_DEFAULT
 from shapedsl.values import FIELDS
 
 FRAMES = [(0.8, 0.6, 0.7, 0.1, -0.2, 0.05), (1.0, 1.0, 1.0, 0.0, 0.0, 0.0), (0.45, 1.3, 0.35, -0.4, 0.6, 0.25)]
+
+# The differential tests run every case with SHAPEDSL_FULL_DIFFERENTIAL=1 (the long run); by
+# default the chair library and a fixed slice of the rest, 1 in ``slice`` by a stable hash of the
+# case id, so the same cases run everywhere (a slice of 1 in 10 is part of the slice of 1 in 5:
+# the numba modules of the smaller one are compiled by the larger one's test already).
+FULL_DIFFERENTIAL = os.environ.get("SHAPEDSL_FULL_DIFFERENTIAL") == "1"
+
+
+def in_default_slice(case_id: str, slice: int) -> bool:
+    return FULL_DIFFERENTIAL or case_id.startswith("examples/chair/library.py") or \
+        zlib.crc32(case_id.encode()) % slice == 0
 
 
 def _fields(p):

@@ -3,16 +3,14 @@ implementation and every corpus library function, over a grid of parameter sets 
 must give the same outcome for every execution (which ones fail, and the exact floats of every
 part).  Functions the fast path declines are reported, and must be few."""
 import glob
-import os
 import random
-import zlib
 from pathlib import Path
 
 import numpy as np
 import pytest
 
 import shapedsl
-from differential import FRAMES, parameter_sets
+from differential import FRAMES, in_default_slice, parameter_sets
 from shapedsl.validate.executors import run_fast, run_reference
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -20,15 +18,13 @@ PATHS = sorted(glob.glob(str(ROOT / "examples/*/implementations/*/*.py"))) + \
     sorted(glob.glob(str(ROOT / "examples/*/library.py"))) + sorted(glob.glob(str(ROOT / "tests/corpus/*.py")))
 DECLINED: list = []
 
-# Each function compiles a numba module (seconds, cold).  The test suite runs the chair library
-# and a fixed slice of the rest (1 in SLICE, by a stable hash of the case id, so the same cases
-# run everywhere); SHAPEDSL_FULL_DIFFERENTIAL=1 runs every function (the long run).
-FULL = os.environ.get("SHAPEDSL_FULL_DIFFERENTIAL") == "1"
+# Each function compiles a numba module (seconds, cold): the suite runs the chair library and
+# 1 in SLICE of the rest (differential.in_default_slice; SHAPEDSL_FULL_DIFFERENTIAL=1: all).
 SLICE = 5
 
 
 def _selected(case_id: str) -> bool:
-    return FULL or case_id.startswith("examples/chair/library.py") or zlib.crc32(case_id.encode()) % SLICE == 0
+    return in_default_slice(case_id, SLICE)
 
 
 def _cases():
