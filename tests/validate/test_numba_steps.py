@@ -37,9 +37,9 @@ FRAME = FRAMES[0]
 
 # every construct the numba backend charges for: statements, calls, loop turns (for, while,
 # comprehensions, generator expressions), make_part, items consumed by built-ins (sum/min/max
-# of a list, of a generator, of arguments, any, 'in' a literal tuple), slices, extend (typed
-# lists and the part sink), and the draws of a sampler (choice of a list and of a tuple,
-# choices, sample, shuffle)
+# of a list, of a generator, of arguments, any, 'in' a literal tuple), the keys of a constant
+# table walked before they are hashed, slices, extend (typed lists and the part sink), and the
+# draws of a sampler (choice of a list and of a tuple, choices, sample, shuffle)
 EVERY_CHARGE = '''
 from typing import List
 import random
@@ -72,6 +72,9 @@ def every_charge(CF: CoordFrame, n: int = 3, style: str = "a") -> List[Part]:
     while k < n:
         k += 1
     deep = 0.2 if style in ("a", "c", "d") else 0.3
+    offsets = {(0, 1): 0.0, (1, 0): 0.01}
+    for (a, b), off in offsets.items():
+        deep = deep + off * (a + b)
     if any(s > 0.5 for s in sizes) or total > 100.0:
         deep = deep + 0.01
     parts = [Part(widest, narrow, deep, CF.x_pos, CF.y_pos, CF.z_pos)]

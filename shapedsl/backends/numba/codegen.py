@@ -22,7 +22,7 @@ from shapedsl.ir import Scope
 from shapedsl.ops import Op
 from shapedsl.analysis.bound import maybe_unbound
 from shapedsl.backends.numba.expr import ExprGen
-from shapedsl.backends.numba.iteration import constant_tables
+from shapedsl.backends.numba.iteration import const_value, constant_tables, walked_items
 from shapedsl.backends.numba.sink import accumulator, concat_operand, is_reset, is_result, sink_call
 from shapedsl.backends.numba.types import (
     EMPTY, Opaque, Unsupported, _dict_type, _lit, _Scope, from_infer, nbtype, opaque, store_convert,
@@ -399,7 +399,12 @@ class FunctionGen(ExprGen):
             return
         if len(st.targets) == 1 and isinstance(st.targets[0], ir.Name) and st.targets[0].id in self.tables \
                 and st.value is self.tables[st.targets[0].id]:
-            return                              # a constant table: nothing runs (see constant_tables)
+            # a constant table (see constant_tables): nothing runs but the walk of its keys
+            # before CPython hashes them, which the interpreter charges
+            keys = walked_items([const_value(k) for k in st.value.keys])
+            if keys:
+                self.charge(steps.ITEM * keys)
+            return
         if isinstance(value, ir.IfExp) and any(isinstance(n, ir.Comprehension) for n in ir.walk((value.body, value.orelse))):
             self.branch_assign(st)
             return

@@ -50,6 +50,13 @@ def constant_tables(defn: ir.FunctionDef, unsafe) -> dict:
     return tables
 
 
+def walked_items(values) -> int:
+    """How many items the interpreter's ``deep_check`` walks in these constant values (as
+    :func:`const_value` gives them) and charges a step each: every item of every tuple, nested
+    ones included.  A dict display's keys are walked so before they are hashed (``key_check``)."""
+    return sum(len(v) + walked_items(v) for v in values if type(v) is tuple)
+
+
 def _iterates(node, name: str) -> bool:
     """Whether ``node`` is a for loop or comprehension clause iterating over a view of ``name``."""
     it = node.iter if isinstance(node, (ir.For, ir.CompFor)) else None
