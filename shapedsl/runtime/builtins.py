@@ -13,6 +13,7 @@ import math
 from dataclasses import dataclass
 from typing import Any, Callable
 
+from shapedsl import steps as STEPS
 from shapedsl.frontend import names
 from shapedsl.ops import LimitExceeded, bounded_round, check_int, check_size
 from shapedsl.values import FIELDS, CoordFrame, Part
@@ -48,14 +49,14 @@ class Facade:
 def iterate(rt, obj):
     """An iterable over ``obj`` whose every item is charged to ``rt``'s step budget."""
     if isinstance(obj, (list, tuple, str, dict, range)):
-        rt.charge(len(obj))
+        rt.charge(STEPS.ITEM * len(obj))
         return obj
     return _counted(rt, obj)
 
 
 def _counted(rt, obj):
     for item in obj:
-        rt.charge(1)
+        rt.charge(STEPS.ITEM)
         yield item
 
 
@@ -80,7 +81,7 @@ def _minmax(pyfn):
             args = (list(iterate(rt, args[0])),)
             items = args[0]
         else:
-            rt.charge(len(args))
+            rt.charge(STEPS.ITEM * len(args))
             items = args
         for item in items:
             rt.deep_check(item)
@@ -109,7 +110,7 @@ def _sum(rt, args, kwargs):
     total = start
     for item in items:
         if isinstance(total, (list, tuple)):
-            rt.charge(len(total))      # list concatenation copies: O(n) each time
+            rt.charge(STEPS.ITEM * len(total))      # list concatenation copies: O(n) each time
         total = total + item
         if type(total) is int:
             check_int(total, rt.limits)
@@ -230,7 +231,7 @@ def _print(rt, args, kwargs):
     # print() is accepted (LLMs debug with it) but writes nothing: the sandbox has no output.
     for a in args:
         if isinstance(a, (list, tuple, dict)):
-            rt.charge(len(a))
+            rt.charge(STEPS.ITEM * len(a))
     return None
 
 
@@ -333,7 +334,7 @@ def _rng_method(name, sized=False):
         if gen is None:
             raise RuntimeError("random is only available in samplers (call with seed=...)")
         if name in ("shuffle", "sample", "choice", "choices") and args:
-            rt.charge(len(args[0]) if hasattr(args[0], "__len__") else 1)
+            rt.charge(STEPS.ITEM * (len(args[0]) if hasattr(args[0], "__len__") else 1))
         if name in ("sample", "choices"):
             k = kwargs.get("k", args[1] if name == "sample" and len(args) > 1 else 1)
             if isinstance(k, int) and k > rt.limits.list_length:
@@ -364,7 +365,7 @@ def _m_grow(name):
             if not isinstance(extra, (list, tuple, str, dict, range)):
                 extra = list(iterate(rt, extra))
             else:
-                rt.charge(len(extra))
+                rt.charge(STEPS.ITEM * len(extra))
             if len(recv) + len(extra) > rt.limits.list_length:
                 raise LimitExceeded("list_length", f"list longer than {rt.limits.list_length} elements")
             args = (extra,)
@@ -376,7 +377,7 @@ def _m_grow(name):
 
 def _m_sort(rt, recv, args, kwargs):
     _only(kwargs, ("key", "reverse"), "sort")
-    rt.charge(len(recv))
+    rt.charge(STEPS.ITEM * len(recv))
     for item in recv:                 # comparisons walk nested values in C: walk them first
         rt.deep_check(item)
     return recv.sort(*args, **_key(rt, kwargs))
@@ -411,7 +412,7 @@ def _m_join(rt, recv, args, kwargs):
 
 def _m_charged(name):
     def impl(rt, recv, args, kwargs):
-        rt.charge(len(recv))
+        rt.charge(STEPS.ITEM * len(recv))
         if name in ("index", "count", "remove") and not isinstance(recv, str):
             for a in args:
                 rt.deep_check(a)      # equality (and the error message) walks the value

@@ -89,7 +89,7 @@ class Expressions:
             if depth > self.limits.value_depth:
                 raise LimitExceeded("value_depth", f"values nested more than {self.limits.value_depth} deep")
             items = v.values() if type(v) is dict else v
-            self.charge(len(v) + (len(v) if type(v) is dict else 0))
+            self.charge(STEPS.ITEM * (len(v) + (len(v) if type(v) is dict else 0)))
             for item in (list(v.keys()) + list(items)) if type(v) is dict else items:
                 if type(item) in _CONTAINERS:
                     stack.append((item, depth + 1))
@@ -199,7 +199,7 @@ class Expressions:
         except _PY_ERRORS as exc:
             raise _pyerr(exc, span) from None
         if type(index) is slice and isinstance(result, (list, tuple, str)):
-            self.charge(len(result))
+            self.charge(STEPS.ITEM * len(result))
             self.alloc(result)
         return result
 

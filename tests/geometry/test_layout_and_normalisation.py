@@ -96,7 +96,6 @@ def test_evaluation_and_the_networks_read_the_one_unit_box():
 
 
 # ---------------------------------------------- the (n, 6) layout, written once
-APPS = ("geometry", "validate", "evaluate", "trainer", "seeds")
 SIX = boxes.FIELDS
 #: The one conversion of the seed format's box (centre, size) to a Part.
 ALLOWED = {("shapedsl/seeds/importers.py", "part")}
@@ -164,9 +163,11 @@ def test_the_scan_finds_every_copy_it_replaced():
     assert layout_by_hand("def mean(total, count):\n    return total / max(count, 1)\n") == []
 
 
-def test_no_application_module_spells_the_layout_out():
-    files = [p for pkg in APPS for p in sorted((ROOT / "shapedsl" / pkg).rglob("*.py"))]
-    assert len(files) > 50
+def test_no_module_spells_the_layout_out():
+    """Anywhere in the package (values.py defines FIELDS, boxes.py the layout)."""
+    files = [p for p in sorted((ROOT / "shapedsl").rglob("*.py"))
+             if p.relative_to(ROOT).as_posix() not in ("shapedsl/values.py", "shapedsl/boxes.py")]
+    assert len(files) > 100
     found = [(rel, fn, what) for p in files for fn, what in layout_by_hand(p.read_text(encoding="utf-8"))
              if ((rel := p.relative_to(ROOT).as_posix()), fn) not in ALLOWED]
     assert found == []

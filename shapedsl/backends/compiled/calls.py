@@ -126,7 +126,7 @@ class CallEmitter:
         ret = d.body[0]
         self.emit(f"if rt.depth >= {self.limits.call_depth}: raise _LE('call_depth', "
                   f"{self.k(f'more than {self.limits.call_depth} nested calls')})")
-        self.charge_step(STEPS.CALL + STEPS.STATEMENT)   # the call and its return, no span between
+        self.charge_step(STEPS.CALL_RETURN)   # the call and its return, no span between
         self.emit(f"rt.span = {self.k(ret.span)}")
         saved = (self.bound, self.assigned, {p.name: self.names.get(p.name) for p in d.params})
         self.outer.append(frozenset(self.bound))   # the helper's scope one up: this one, now

@@ -151,7 +151,7 @@ def _call(node, ctx, unconditional: bool) -> Optional[int]:
     if isinstance(target, UserFunction) and target.env is None and part_shim(target) is not None:
         if not unconditional:
             return None
-        return inner + STEPS.CALL + STEPS.STATEMENT     # the inlined helper's call and return
+        return inner + STEPS.CALL_RETURN     # the inlined helper's call and return
     return None
 
 

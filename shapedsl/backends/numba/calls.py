@@ -6,6 +6,7 @@ import sys
 
 from shapedsl import ir, steps
 from shapedsl.ir import Scope
+from shapedsl.values import FIELDS
 from shapedsl.analysis.lattice import FLOAT
 from shapedsl.backends.numba.random_calls import random_call
 from shapedsl.backends.numba.trace import in_order, sampler_call, sampler_part
@@ -35,7 +36,7 @@ class CallGen:
         if f.scope is Scope.GLOBAL:
             value = self.mod.lib.state.globals.get(f.id)
             if f.id == "make_part" and getattr(value, "defn", None) is not None and value.module.module.filename == "<prelude>":
-                args = self._bind(node, ("part_name", "width", "height", "depth", "x_pos", "y_pos", "z_pos"))
+                args = self._bind(node, ("part_name",) + FIELDS)
                 if self.mod.sampler:
                     part = sampler_part(self, args[1:], args[0], node, label_first=True)
                     return f"chg({part}, st, {steps.CALL_RETURN})", "P"
@@ -106,7 +107,7 @@ class CallGen:
 
     def _part(self, node) -> tuple[str, str]:
         """``Part(w, h, d, x, y, z, name=...)``: the name's fields run where CPython runs them."""
-        names = ("width", "height", "depth", "x_pos", "y_pos", "z_pos")
+        names = FIELDS
         kws = [k for k in node.keywords if k.name == "name"]
         stripped = ir.Call(node.func, node.args, tuple(k for k in node.keywords if k.name != "name"), node.span)
         if kws and not isinstance(kws[0].value, ir.Const) and node.keywords[-1] is not kws[0]:
@@ -119,7 +120,7 @@ class CallGen:
         return (f"first({part}, {label})" if label is not None else part), "P"
 
     def _frame(self, node) -> tuple[str, str]:
-        fields = self._bind(node, ("width", "height", "depth", "x_pos", "y_pos", "z_pos"))
+        fields = self._bind(node, FIELDS)
         nums = [self.number(a) for a in fields]
         # CPython keeps the fields as given: a frame of floats only where every field is one
         floats = all(self.ft.of(a) == FLOAT for a in fields)

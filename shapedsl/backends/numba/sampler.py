@@ -25,6 +25,7 @@ import numpy as np
 from shapedsl.backends.numba.codegen import Module, Unsupported
 from shapedsl.backends.numba.executor import _HEADER, cached_path, load_generated
 from shapedsl.backends.numba.random_calls import HEADER as RANDOM_HEADER
+from shapedsl import boxes
 from shapedsl.limits import DEFAULT_LIMITS, Limits
 from shapedsl.runtime.programs import Call, SampledProgram, _made
 from shapedsl.values import _new_frame, _new_part
@@ -115,7 +116,7 @@ class SamplerExecutor:
     def execute(self, seeds, frames: list) -> "_Chunk":
         """The jitted runs of ``seeds``; ``.program(k)`` decodes run k (one at a time, so a
         stream of programs keeps only the one in use alive)."""
-        arr = np.array([f.as_tuple() for f in frames], dtype=np.float64).reshape(-1, 6)
+        arr = boxes.from_parts(frames)
         status, offs, out, ref, tf, ti, nf, ni = self.batch(np.asarray(seeds, dtype=np.int64), arr,
                                                             self.limits.steps, self.limits.parts)
         return _Chunk(self, list(seeds), frames, status.tolist(), offs.tolist(), out.tolist(), ref.tolist(),
