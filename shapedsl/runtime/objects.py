@@ -41,7 +41,7 @@ class ModuleState:
     def __init__(self, module: ir.Module, globals_: dict):
         self.module = module
         self.globals = globals_
-        self.types = None         # shapedsl.analysis.typeinfer.ModuleTypes: the loader's (compiled_spec infers it if absent)
+        self.types = None         # shapedsl.analysis.typeinfer.ModuleTypes: the loader's (specialise infers it if absent)
 
 
 class UserFunction:

@@ -17,8 +17,8 @@ the interpreter does, in the same order, at CPython speed:
   compute what the general path computes; a function with typed parameters also gets a
   specialised entry that knows its values' kinds (``shapedsl.backends.compiled.specialise``).
 
-Statements and names are here; operators in ``compiled_ops``, calls in ``compiled_calls``,
-comprehensions in ``compiled_comp``, static step costs in ``compiled_cost``.
+Statements and names are here; operators in ``operators``, calls in ``calls``,
+comprehensions in ``comprehensions``, static step costs in ``segments``.
 
 The generated source never contains user text: locals are ``_l<n>``, every constant, name and
 span lives in the function's namespace (``_k<n>``), and that namespace has empty
@@ -70,10 +70,10 @@ class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, Cal
         self.ranges: set[str] = set()        # ... a range (its items are ints)
         self.seqs: dict[str, tuple] = {}     # tuples (displays, tuple locals): the kind of each item
         self.iters: dict[str, object] = {}   # enumerate objects: the kind of their items
-        self.lists: dict[str, object] = {}   # lists whose items have one kind (compiled_spec.ListOf)
+        self.lists: dict[str, object] = {}   # lists whose items have one kind (specialise.ListOf)
         self.comp_items: list = []           # the item kinds a list comprehension appends
         self.ret_kinds: list = []            # per function being generated: its returns' kinds
-        self.nested_sigs: dict = {}          # nested functions to specialise (compiled_spec.nested_signatures)
+        self.nested_sigs: dict = {}          # nested functions to specialise (specialise.nested_signatures)
         self.direct = direct_helpers(fn.defn)  # nested functions called directly (no closure value)
         self.nested_spec: dict = {}          # their name -> (specialised copy, parameter kinds,
         #                                      return kind, the def when calls inline it: inline_nested)
@@ -148,7 +148,7 @@ class FunctionCompiler(SegmentEmitter, SpecialisingEmitter, OperatorEmitter, Cal
     def function(self, d: ir.FunctionDef, pyname: str, lib: bool, top: bool = False, kinds=None):
         """``def pyname(rt, *params)``: what ``Interpreter.call_user`` does after binding;
         ``kinds``: per parameter of a nested function, the kind its specialised copy assumes
-        (callers pass only such values: ``compiled_spec.nested_signatures``).  Returns the kind
+        (callers pass only such values: ``specialise.nested_signatures``).  Returns the kind
         every return of the function gives, or None."""
         saved = (self.bound, self.loops, self.assigned)
         params = [self.local(p.name) for p in d.params]

@@ -215,7 +215,7 @@ class SegmentEmitter:
         return j, total
 
     def inline_cost(self, node):
-        """``compiled_cost``'s lookup: the steps of call ``node`` when it is inlined (its call
+        """``segments``'s lookup: the steps of call ``node`` when it is inlined (its call
         and its return statement, and what the returned expression charges), else None."""
         d = self.inlined(node)
         if d is None:

@@ -173,7 +173,7 @@ def sealed_lists(d: ir.FunctionDef) -> set:
     such a name indexes it (``xs[i]``, never as an assignment target), iterates it (``for``,
     a comprehension), appends one item to it (``xs.append(v)``) or is an argument of a reading
     built-in (:data:`_READERS`).  No other code can then hold the list, so its items are what
-    its bindings and appends put there (``compiled_spec``'s soundness check sees all of those)."""
+    its bindings and appends put there (``specialise``'s soundness check sees all of those)."""
     nodes = list(ir.walk(d))
     stored = {id(t) for n in nodes for t in _targets(n) for t in _subscripts(t)}
     allowed, names = set(), set()
@@ -354,7 +354,7 @@ class SpecialisingEmitter:
 
     def scalar_node(self, node) -> bool:
         """Whether IR name or attribute ``node`` is known to hold a number or a str (a local of
-        such a kind, a constant global, a field of the hoisted frame): ``compiled_cost``."""
+        such a kind, a constant global, a field of the hoisted frame): ``segments``."""
         if type(node) is ir.Name:
             if node.scope is Scope.LOCAL:
                 return self.kind(self.local(node.id)) in ("f", "i", "s")

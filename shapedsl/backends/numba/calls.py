@@ -1,5 +1,5 @@
 """Calls in the numba code generator: built-ins, ``math``, methods of lists and tables, part
-constructors, user functions and nested helpers.  Mixed into ``numba_expr.ExprGen``."""
+constructors, user functions and nested helpers.  Mixed into ``expr.ExprGen``."""
 from __future__ import annotations
 
 import sys

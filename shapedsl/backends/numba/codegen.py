@@ -4,7 +4,7 @@ The code generator reads every local's and return's type from :mod:`shapedsl.ana
 specialisation per argument kinds, :func:`shapedsl.analysis.typeinfer.infer_specialised`), represents each as
 a codegen type (int ``i``, float ``f``, number ``n`` = int-or-float whose Python type depends on
 the data, bool ``b``, enum index ``E``/``S``, part ``P``, part list ``L``, frame ``F``; see
-``numba_types.from_infer``) and emits Python source that numba compiles in nopython mode.  A
+``types.from_infer``) and emits Python source that numba compiles in nopython mode.  A
 local whose type infer cannot tell declines the function, with the reason.  It never emits user
 text: identifiers become ``v_<k>``, strings become enum indices, numbers are re-printed from
 their values.  Whatever it cannot translate exactly raises :class:`Unsupported`, and the
@@ -40,14 +40,14 @@ class Module:
     def __init__(self, lib, limits, sampler: Optional[str] = None):
         self.lib = lib
         self.limits = limits
-        # a sampler module (numba_sampler): every function takes the generator state ``rs``
+        # a sampler module (sampler): every function takes the generator state ``rs``
         # and the run's record ``tr`` after ``st``
         self.sampler = sampler
         self.tail = ", rs, tr" if sampler else ""
-        self.sites: list[tuple] = []                      # traced call sites (numba_trace)
+        self.sites: list[tuple] = []                      # traced call sites (trace)
         self.origins: dict[str, int] = {}                # library function -> origin index
-        self.templates: list[tuple] = []                 # f-string part names (numba_trace)
-        self.drawn_only: dict[str, bool] = {}            # globals only ever drawn from (numba_random)
+        self.templates: list[tuple] = []                 # f-string part names (trace)
+        self.drawn_only: dict[str, bool] = {}            # globals only ever drawn from (random_calls)
         self.chunks: list[str] = []
         self.done: dict[tuple, tuple[str, str]] = {}      # (fn, argtypes) -> (identifier, return type)
         self.enum: dict[str, int] = {}                   # string -> index (one table per module)
@@ -114,7 +114,7 @@ class Module:
 
     def function(self, name: str, argtypes: tuple[str, ...], span=None, sink: bool = False) -> tuple[str, str]:
         """A module function specialised for argtypes; ``sink``: the grid's entry, writing its
-        result's parts into the CSR output (``numba_sink``), returning their count."""
+        result's parts into the CSR output (``sink``), returning their count."""
         key = (name, argtypes, sink)
         if key in self.done:
             if self.done[key] is None:
@@ -150,7 +150,7 @@ class FunctionGen(ExprGen):
                  free: tuple[str, ...] = (), freetypes: tuple = (), ft=None, opaque_keys: frozenset = frozenset(),
                  sink: Optional[str] = None):
         self.mod, self.defn, self.argtypes = mod, defn, argtypes
-        self.sink = sink              # the accumulator whose parts go to buf[base:] (numba_sink)
+        self.sink = sink              # the accumulator whose parts go to buf[base:] (sink)
         self.traced = mod.sampler == defn.name and not free   # the sampler: records its library calls
         self.ft = ft                  # shapedsl.analysis.typeinfer's FunctionTypes for these argument kinds
         self.opaque_keys = opaque_keys  # variables an f-string reaches: their strings are opaque

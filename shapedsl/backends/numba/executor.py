@@ -1,6 +1,6 @@
 """Batched fast execution: one library function × many frames × many parameter sets.
 
-:func:`compile_batch` generates a module (``numba_codegen``) for a function and a parameter
+:func:`compile_batch` generates a module (``codegen``) for a function and a parameter
 type signature, writes it into an on-disk cache keyed by the hash of its source (numba cannot
 cache functions made with ``exec``), imports it, and returns a :class:`BatchExecutor`.  The
 generated ``batch`` entry point runs every (frame, parameter set) pair with numba's
@@ -39,7 +39,7 @@ from shapedsl.backends.numba.rt_batch import *
 """
 
 # run1: one execution; the typed-list path copies the returned list into the scratch rows
-# ``out``, the part sink (numba_sink) has the entry write its parts at buf[pos:] itself
+# ``out``, the part sink (sink) has the entry write its parts at buf[pos:] itself
 _RUN1_LIST = """
 @njit(cache=True)
 def run1(cf, {params}st, out):
@@ -193,7 +193,7 @@ class BatchExecutor:
 def generate_source(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAULT_LIMITS,
                     enum_values: tuple[str, ...] = (), sink: bool = True) -> tuple[str, dict[str, int]]:
     """The module's source and its enum table.  ``sink``: where the function's result is a
-    plain accumulator (``numba_sink``), its parts go straight into the CSR output; else (or
+    plain accumulator (``sink``), its parts go straight into the CSR output; else (or
     where that does not translate) through a typed list."""
     mod = Module(lib, limits)
     for v in enum_values:
@@ -260,7 +260,7 @@ def compile_batch(lib, name: str, kinds: tuple[str, ...], limits: Limits = DEFAU
 
 
 class NumbaBackend:
-    """The grid backend of generated numba modules (see ``numba_codegen``).  Executors (and
+    """The grid backend of generated numba modules (see ``codegen``).  Executors (and
     declines) are remembered per library object, so a batch of one call does not generate the
     module's source again (Library.batch's per-call cost)."""
     name = "numba"

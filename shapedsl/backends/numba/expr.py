@@ -1,5 +1,5 @@
 """Expressions of the numba code generator: each IR expression becomes numba source and a
-codegen type, or :class:`Unsupported`.  Mixed into ``numba_codegen.FunctionGen``."""
+codegen type, or :class:`Unsupported`.  Mixed into ``codegen.FunctionGen``."""
 from __future__ import annotations
 
 import re
@@ -337,7 +337,7 @@ class ExprGen(CallGen, IterGen):
             if not ok:
                 raise Unsupported("f-string field whose format may raise", part.span)
             fields.append((code, t))
-        if self.mod.sampler:      # its text is decoded from the run's name record (numba_trace)
+        if self.mod.sampler:      # its text is decoded from the run's name record (trace)
             return fstring_name(self, node, fields), "FS"
         fields = [c for c, _ in fields]
         # its text is not computed (usable only as a part name); its fields run, for their

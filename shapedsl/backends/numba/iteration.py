@@ -1,5 +1,5 @@
 """What a for loop, a comprehension or a generator expression of the numba code generator
-iterates over, and what each of its turns charges.  Mixed into ``numba_expr.ExprGen``.
+iterates over, and what each of its turns charges.  Mixed into ``expr.ExprGen``.
 
 ``range`` (its arguments checked as CPython checks them), ``enumerate``, ``zip``, ``reversed``,
 literal lists and tuples (iterated as tuples: nothing can alias them), constant tables (a dict

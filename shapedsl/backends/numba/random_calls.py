@@ -1,5 +1,5 @@
 """``random.<name>(...)`` in generated numba code: CPython's generator (:mod:`shapedsl.backends.numba.nbrandom`)
-on the run's state ``rs``, which only sampler modules (``numba_sampler``) thread through their
+on the run's state ``rs``, which only sampler modules (``sampler``) thread through their
 functions; a grid module declines any ``random`` call.
 
 Each call draws exactly what ``random.Random(seed).<name>`` draws for the same arguments, and

@@ -1,6 +1,6 @@
 """Run-time helpers of the generated batch entry points: the per-grid buffers, the validation of
 an execution's parts (finite, sizes > 0, as the API checks them) and their CSR store, for the
-typed-list path (parts copied from a scratch array) and the part sink (``numba_sink``: parts
+typed-list path (parts copied from a scratch array) and the part sink (``sink``: parts
 written in place at the end of the CSR array)."""
 from __future__ import annotations
 

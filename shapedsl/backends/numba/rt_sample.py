@@ -1,4 +1,4 @@
-"""Run-time helpers of jitted samplers (``numba_sampler``): parts that carry what a Python
+"""Run-time helpers of jitted samplers (``sampler``): parts that carry what a Python
 ``Part`` carries, ``random`` calls on the run's generator, and the record of the sampler's
 library calls.
 

@@ -1,9 +1,9 @@
 """Jitted samplers: ``sample_shape(CF)`` for many seeds in one numba call, CPython's ``random``
 bit for bit (:mod:`shapedsl.backends.numba.nbrandom`), returning what ``Library.call_traced`` returns.
 
-:func:`compile_sampler` generates a sampler module (``numba_codegen.Module(sampler=...)``:
+:func:`compile_sampler` generates a sampler module (``codegen.Module(sampler=...)``:
 every function takes the generator state, parts carry origin, name, int fields and identity,
-the sampler's library calls are recorded, see ``numba_trace``), caches it on disk as grid
+the sampler's library calls are recorded, see ``trace``), caches it on disk as grid
 modules are cached, and returns a :class:`SamplerExecutor`.  Its ``sample_batch`` entry seeds
 the generator as ``random.seed(seed)`` for each run, runs the sampler on that run's frame and
 returns flat arrays: per run a status (1 ok, 0 failed, 2 only the interpreter can decide) and
@@ -141,7 +141,7 @@ class SamplerExecutor:
         return _made(SampledProgram, seed=c.seeds[k], calls=calls, parts=tuple(parts))
 
     def _parts(self, f: list, j: int, n: int, made: dict) -> tuple:
-        """The n parts whose rows start at f[j] (10 floats each, see ``nbrt_sample``), one Part
+        """The n parts whose rows start at f[j] (10 floats each, see ``rt_sample``), one Part
         object per serial number in the run."""
         out = []
         strings, origins = self.strings, self.origins

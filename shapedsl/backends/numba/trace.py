@@ -1,5 +1,5 @@
-"""What a sampler module (``numba_sampler``) generates differently from a grid module: parts
-that carry their origin, name, int fields and identity (``nbrt_sample.SPART_T``), and calls
+"""What a sampler module (``sampler``) generates differently from a grid module: parts
+that carry their origin, name, int fields and identity (``rt_sample.SPART_T``), and calls
 that keep CPython's order of evaluation and record the sampler's library calls.
 
 A library function called from the sampler's own body is what the interpreter traces (its
@@ -26,7 +26,7 @@ def in_order(order: list) -> bool:
 
 def sampler_part(gen, fields: list, label, node, label_first: bool = False) -> str:
     """``Part(...)`` / ``make_part(...)`` in a sampler module: the 10-field part of
-    ``nbrt_sample.mkpart_s``, label and fields evaluated in CPython's order."""
+    ``rt_sample.mkpart_s``, label and fields evaluated in CPython's order."""
     mask = 0
     for k, a in enumerate(fields):
         t = gen.ft.of(a)
