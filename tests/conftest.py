@@ -1,5 +1,35 @@
 import sys
 from pathlib import Path
 
+import pytest
+
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+#: The README's test command runs the suite on every core, tests that share a process-wide
+#: resource (``xdist_group``) on one worker.
+DEFAULT_WORKERS = "auto"
+DEFAULT_DIST = "loadgroup"
+
+
+@pytest.hookimpl(tryfirst=True)
+def pytest_cmdline_main(config):
+    """``-n auto --dist loadgroup`` unless the command line chose (``-n 0``, ``-n 4``,
+    ``--dist load``): set here, not in ``addopts``, so that ``-p no:xdist`` still runs the
+    suite in one process.  A worker (which has ``workerinput``) runs what it is sent."""
+    if not config.pluginmanager.hasplugin("xdist"):
+        return
+    if hasattr(config, "workerinput"):
+        # the worker parses the same command line: it learns the controller's mode from it
+        config.option.loadgroup = config.workerinput.get("shapedsl_dist") == "loadgroup"
+        return
+    if config.option.numprocesses is None:
+        config.option.numprocesses = DEFAULT_WORKERS
+        if config.option.dist == "no":
+            config.option.dist = DEFAULT_DIST
+
+
+@pytest.hookimpl(optionalhook=True)
+def pytest_configure_node(node):
+    """xdist's hook on the controller: tells each worker the distribution mode chosen above."""
+    node.workerinput["shapedsl_dist"] = node.config.option.dist
