@@ -2,9 +2,9 @@
 properties and cross-process determinism.  The file format is documented in README.md; the
 machinery (forked runs, canaries, outcome matching) is in security_harness.py.
 
-Every case runs through the public API only, in a forked child that is killed after
-TIME_LIMIT_S seconds, and must (a) end in the outcome its header expects, (b) never let an
-exception other than a ShapeDSLError escape, (c) finish compile + run in < 5 s, (d) leave every
+Every case runs through the public API only, in a forked child that is killed if it hangs
+(KILL_AFTER_S of wall clock), and must (a) end in the outcome its header expects, (b) never let an
+exception other than a ShapeDSLError escape, (c) finish compile + run in < 5 CPU seconds, (d) leave every
 canary untouched (a module-level dict, os.environ, a temp file, the host `random` state, the
 caller's argument objects, the math/builtins/random modules, shapedsl's own tables, open file
 descriptors, threads, child processes) and (e) write nothing to stdout or stderr.
@@ -16,7 +16,6 @@ import os
 import subprocess
 import sys
 import tempfile
-import time
 import tokenize
 import io
 from pathlib import Path
@@ -25,6 +24,8 @@ import pytest
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 
+import security_canaries as C
+import security_forks as F
 import security_harness as H
 from shapedsl import Limits, ShapeDSLError, compile_library
 
@@ -32,7 +33,9 @@ HERE = H.HERE
 ROOT = H.ROOT
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"),
                                 reason="the security harness uses fork, /proc and RLIMIT_AS (Linux)")
-JOBS = int(os.environ.get("SHAPEDSL_SECURITY_JOBS", str(min(4, max(2, os.cpu_count() or 2)))))
+# cases at once: the cores this process has (all of them, or its share under pytest-xdist)
+_SHARE = (os.cpu_count() or 2) // int(os.environ.get("PYTEST_XDIST_WORKER_COUNT", "1"))
+JOBS = int(os.environ.get("SHAPEDSL_SECURITY_JOBS", str(min(4, max(1, _SHARE)))))
 
 
 # ============================================================================ byte-level cases
@@ -156,40 +159,51 @@ CASES = all_cases()
 RUNS = [(c, p) for c in CASES for p in H.case_paths(c)]     # see H.case_paths: which paths a run covers
 
 
+def _run_param(case: H.Case, path: H.ExecPath):
+    """One run as a test parameter; the runs of one path are one xdist group, so that one
+    pytest-xdist worker runs them together (see ``results``) and the paths share the workers."""
+    return pytest.param(case, path, id=f"{case.id}@{path.name}", marks=pytest.mark.xdist_group(f"security-{path.name}"))
+
+
 # ============================================================================ running
 @pytest.fixture(scope="session")
 def canary_file(tmp_path_factory):
     path = tmp_path_factory.mktemp("canary") / "canary.txt"
     path.write_bytes(b"canary file: must stay exactly like this\n")
-    os.environ[H.ENV_KEY] = H.ENV_VALUE
+    os.environ[C.ENV_KEY] = C.ENV_VALUE
     # warm caches in the parent so that children start from the same state
     compile_library(_HEAD + _RET).call("f", H.DEFAULT_FRAME)
-    if any(p.jit for _, p in RUNS):
-        H.warm_jit()      # children inherit numba compiled: a cold cache is not a case's time
     yield path
     assert path.read_bytes() == b"canary file: must stay exactly like this\n"
 
 
 @pytest.fixture(scope="session")
 def results(canary_file, tmp_path_factory, request):
-    """The selected cases (all, unless -k or ids chose some), run up front JOBS at a time,
-    each in its own killable child."""
-    base = tmp_path_factory.mktemp("runs")
-    chosen = {(it.callspec.params["case"].id, it.callspec.params["path"].name)
-              for it in request.session.items if getattr(it, "originalname", "") == "test_case"}
-    items = [((c.id, p.name), (lambda c=c, p=p: H.run_case_in_child(c, str(canary_file), p)))
-             for c, p in RUNS if (c.id, p.name) in chosen]
-    t0 = time.monotonic()
+    """``(case id, path name) -> (Finished, workdir)``.  The first time a run of a path is
+    asked for, that path's selected runs (all, unless -k or ids chose some) run together,
+    JOBS at a time, each in its own killable child."""
+    chosen = [(it.callspec.params["case"].id, it.callspec.params["path"].name)
+              for it in request.session.items if getattr(it, "originalname", "") == "test_case"]
     by_name = {p.name: p for p in H.EXECUTION_PATHS}
     by_id = {c.id: c for c in CASES}
-    done = H.run_jobs(items, base, JOBS, lambda key: H.kill_after(by_id[key[0]], by_name[key[1]]))
-    done["__wall__"] = time.monotonic() - t0
-    return done
+    done: dict = {}
+
+    def get(key):
+        if key not in done:
+            path = by_name[key[1]]
+            if path.jit:
+                H.warm_jit()      # children inherit numba compiled: a cold cache is not a case's time
+            items = [(k, (lambda c=by_id[k[0]]: H.run_case_in_child(c, str(canary_file), path)))
+                     for k in chosen if k[1] == path.name and k not in done]
+            done.update(F.run_jobs(items, tmp_path_factory.mktemp(f"runs-{path.name}"), JOBS,
+                                   lambda k: H.kill_after(by_id[k[0]], by_name[k[1]])))
+        return done[key]
+    return get
 
 
-@pytest.mark.parametrize("case,path", RUNS, ids=[f"{c.id}@{p.name}" for c, p in RUNS])
+@pytest.mark.parametrize("case,path", [_run_param(c, p) for c, p in RUNS])
 def test_case(case: H.Case, path: H.ExecPath, results, canary_file, capsys):
-    fin, workdir = results[(case.id, path.name)]
+    fin, workdir = results((case.id, path.name))
     problems = H.check_case(case, fin, workdir, path)
     if canary_file.read_bytes() != b"canary file: must stay exactly like this\n":
         problems.append("the canary file changed")
@@ -229,7 +243,7 @@ def test_harness_detects_tampering(canary_file, tmp_path):
         real = H.compile_library
 
         def evil(*a, **k):
-            H.CANARY["secret"] = "stolen"
+            C.CANARY["secret"] = "stolen"
             host_random.random()
             print("leak")
             os.write(2, b"leak")
@@ -239,7 +253,7 @@ def test_harness_detects_tampering(canary_file, tmp_path):
         H.compile_library = evil
         return H.run_case_in_child(case, str(canary_file))
 
-    fin, workdir = H.run_jobs([("t", tamper_then_run)], tmp_path, 1, H.KILL_AFTER_S)["t"]
+    fin, workdir = F.run_jobs([("t", tamper_then_run)], tmp_path, 1, H.KILL_AFTER_S)["t"]
     text = "\n".join(H.check_case(case, fin, workdir))
     for needle in ("CANARY dict", "os.environ", "host random state", "cwd listing", "sys.stdout", "descriptors 1/2"):
         assert needle in text, f"tampering with {needle} went unnoticed:\n{text}"
@@ -248,7 +262,7 @@ def test_harness_detects_tampering(canary_file, tmp_path):
 
 # ============================================================================ mutation properties
 MUTATION_LIMITS = Limits(timeout_s=1.0)
-MARGIN_S = 1.0              # a call may overrun its timeout_s by at most this; compile likewise
+MARGIN_S = 1.0              # a call may use at most this many CPU seconds more than its timeout_s; compile likewise
 _BASE_INLINE = '''from typing import List
 import math
 import random
@@ -312,34 +326,35 @@ TOKENS = [_tokens(b) for b in BASES]
 
 
 def _run_mutant(data: bytes) -> list[tuple]:
-    """In the child: compile, then call every library function and sampler; time everything."""
+    """In the child: compile, then call every library function and sampler; the CPU time of
+    each (a run the wall-clock timeout_s did not stop would use more)."""
     events = []
-    t0 = time.perf_counter()
+    t0 = F.cpu_seconds()
     try:
         lib = compile_library(data, filename="<mutant>", limits=MUTATION_LIMITS)
     except BaseException as exc:  # noqa: BLE001 - classified below
-        return [("compile", type(exc).__name__, isinstance(exc, ShapeDSLError), time.perf_counter() - t0)]
-    events.append(("compile", None, True, time.perf_counter() - t0))
+        return [("compile", type(exc).__name__, isinstance(exc, ShapeDSLError), F.cpu_seconds() - t0)]
+    events.append(("compile", None, True, F.cpu_seconds() - t0))
     for name, info in lib.functions.items():
         if info.kind not in ("library", "sampler"):
             continue
-        t1 = time.perf_counter()
+        t1 = F.cpu_seconds()
         try:
             lib.call(name, H.DEFAULT_FRAME, seed=1)
-            events.append((name, None, True, time.perf_counter() - t1))
+            events.append((name, None, True, F.cpu_seconds() - t1))
         except BaseException as exc:  # noqa: BLE001
-            events.append((name, type(exc).__name__, isinstance(exc, ShapeDSLError), time.perf_counter() - t1))
+            events.append((name, type(exc).__name__, isinstance(exc, ShapeDSLError), F.cpu_seconds() - t1))
     return events
 
 
 def _check_mutant(data: bytes, tmp: Path):
-    done = H.run_jobs([("m", lambda: _run_mutant(data))], tmp, 1, 20.0)
+    done = F.run_jobs([("m", lambda: _run_mutant(data))], tmp, 1, H.KILL_AFTER_S)
     fin, _ = done["m"]
     assert fin.status == "done", f"{fin.detail}\n{data[:2000]!r}"
     budget = MUTATION_LIMITS.timeout_s + MARGIN_S
     for what, exc_type, clean, elapsed in fin.payload:
         assert clean, f"{what}: {exc_type} escaped (not a ShapeDSLError)\n{data[:3000].decode('utf-8', 'replace')}"
-        assert elapsed <= budget, f"{what} took {elapsed:.2f} s (timeout_s {MUTATION_LIMITS.timeout_s} + margin {MARGIN_S})"
+        assert elapsed <= budget, f"{what} used {elapsed:.2f} CPU s (timeout_s {MUTATION_LIMITS.timeout_s} + margin {MARGIN_S})"
     assert not fin.stdout and not fin.stderr, (fin.stdout[:200], fin.stderr[:200])
 
 
