@@ -248,7 +248,7 @@ def _fails_fast(src: str, codes=("SD004", "SD005", "SD006")):
         return exc
     except RecursionError:  # pragma: no cover - the failure this test is about
         pytest.fail("RecursionError escaped")
-    pytest.fail(f"compiled without error in {time.monotonic() - t0:.2f}s")
+    pytest.fail(f"compiled without error in {time.process_time() - t0:.2f} CPU s")
 
 
 def test_10000_nested_parentheses_one_line():

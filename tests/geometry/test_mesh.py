@@ -172,10 +172,10 @@ def test_ten_thousand_parts(tmp_path):
     heights = rng.uniform(0.05, 0.5, len(g))
     parts = [Part(0.021, float(h), 0.021, -1 + 0.02 * i, 0.0, -1 + 0.02 * k, name=f"p{i % 3}", origin=f"f{k % 4}")
              for (i, k), h in zip(g.tolist(), heights)]
-    t0 = time.perf_counter()
+    t0 = time.process_time()     # CPU seconds (every thread's): the bound is on work done, not on the machine's load
     path = export(parts, tmp_path / "big.ply")   # PLY keeps vertex indices (STL would merge by position)
-    elapsed = time.perf_counter() - t0
-    assert elapsed < 60, f"10,000-part export took {elapsed:.1f} s"
+    elapsed = time.process_time() - t0
+    assert elapsed < 60, f"10,000-part export used {elapsed:.1f} CPU s"
     tm = trimesh.load(path, process=False)
     assert len(tm.faces) > 10_000
     assert tm.is_watertight and tm.is_winding_consistent

@@ -3,7 +3,7 @@
 It answers ``POST /v1/chat/completions`` from a cassette, a responder (the authoring tool playing
 the model, told the step by the client's ``X-Shapedsl-Step`` header) or a fixed answer and can be told to
 misbehave for the next requests: ``"429"``, ``"500"``, ``"400"``, ``"slow"`` (answers after
-``slow_seconds``), ``"garbage"`` (200 with a body that is not JSON), ``"nochoices"`` (JSON
+``slow_seconds``, or when the server closes), ``"garbage"`` (200 with a body that is not JSON), ``"nochoices"`` (JSON
 without choices).  It counts requests and the most it had in flight at once."""
 from __future__ import annotations
 
@@ -24,6 +24,7 @@ class FakeServer:
         self.responder = None           # a callable playing the model (llm/authoring.py's Author), or None
         self.answer = "```python\ndef f(CF: CoordFrame) -> List[Part]:\n    return []\n```"
         self.slow_seconds = 2.0
+        self.closing = threading.Event()  # set by close(): a "slow" answer waits no longer
         self.retry_after = ""           # the Retry-After header of a "429" fault
         self.delay = 0.0
         self.requests: list[dict] = []
@@ -40,6 +41,7 @@ class FakeServer:
         return f"http://127.0.0.1:{self.httpd.server_address[1]}/v1"
 
     def close(self):
+        self.closing.set()
         self.httpd.shutdown()
         self.httpd.server_close()
 
@@ -87,7 +89,7 @@ class FakeServer:
                 if fault == "400":
                     return self._send(400, b'{"error": {"message": "model not found"}}')
                 if fault == "slow":
-                    time.sleep(server.slow_seconds)
+                    server.closing.wait(server.slow_seconds)
                 if fault == "garbage":
                     return self._send(200, b"<html>this is not json", "application/json")
                 if fault == "nochoices":

@@ -39,9 +39,11 @@ def test_transient_failures_are_retried(server, faults):
 
 
 def test_slow_answer_times_out_and_is_retried(server):
+    """The slow answer never comes within the timeout (it waits for the server to close); the
+    retry's answer has a second, which a loaded machine answers a local request well within."""
     server.faults = ["slow"]
-    server.slow_seconds = 1.5
-    c = client(server, timeout=0.3)
+    server.slow_seconds = 60.0
+    c = client(server, timeout=1.0)
     assert c.chat("m", MSG, P, "t/1").content == server.answer
     assert c.usage.retries == 1
 

@@ -34,7 +34,7 @@ def test_jaccard_of_structures():
 
 def test_sampler_report_json():
     res = CliRunner().invoke(main, ["sampler-report", str(CHAIR / "library.py"),
-                                    str(ROOT / "llm" / "authored" / "chair" / "sampler_1.py"),
+                                    str(ROOT / "shapedsl" / "llm" / "authored" / "chair" / "sampler_1.py"),
                                     "--samples", "12", "--json"])
     assert res.exit_code == 0, res.output
     rep = json.loads(res.output)
@@ -46,7 +46,7 @@ def test_sampler_report_json():
     assert d["seed_programs"] == len(list((CHAIR / "programs").glob("*.py")))
     assert 0 <= d["seed_to_sample"] <= 1 and "Jaccard" in d["measure"]
     text = CliRunner().invoke(main, ["sampler-report", str(CHAIR / "library.py"),
-                                     str(ROOT / "llm" / "authored" / "chair" / "sampler_1.py"), "--samples", "3"]).output
+                                     str(ROOT / "shapedsl" / "llm" / "authored" / "chair" / "sampler_1.py"), "--samples", "3"]).output
     assert "structure distance to the" in text and "seat: 3 calls" in text
 
 

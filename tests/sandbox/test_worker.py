@@ -10,6 +10,7 @@ import pytest
 import shapedsl
 from shapedsl import CoordFrame, Limits
 from shapedsl.runtime import pyref
+from shapedsl.sandbox import client
 
 pytestmark = pytest.mark.skipif(not sys.platform.startswith("linux"), reason="rlimits and process groups")
 
@@ -114,10 +115,12 @@ def test_a_hung_worker_is_killed_and_replaced():
     lib = shapedsl.compile_library(fn("    try:\n        while True:\n            pass\n    except Exception:\n"
                                       "        pass\n    return []\n"), allow_python=True)
     limits = Limits(timeout_s=0.5)
+    client.worker_for(limits).ensure_started()     # a fresh worker's start-up is not the call's time
     start = time.monotonic()
     with pytest.raises(shapedsl.ResourceLimitError) as exc:
         lib.call("f", CF, limits=limits)
-    assert exc.value.resource == "timeout_s" and time.monotonic() - start < 5
+    # killed at timeout_s + 1 s by construction; the bound only says it is not left hanging
+    assert exc.value.resource == "timeout_s" and time.monotonic() - start < 15
     ok = shapedsl.compile_library(CLASS_LAMBDA_TRY, allow_python=True)
     assert len(ok.call("legs", CF)) == 2               # a fresh worker answers
 
