@@ -33,3 +33,18 @@ def pytest_cmdline_main(config):
 def pytest_configure_node(node):
     """xdist's hook on the controller: tells each worker the distribution mode chosen above."""
     node.workerinput["shapedsl_dist"] = node.config.option.dist
+
+
+_SHARED_SCOPES = ("module", "class", "package")
+
+
+def pytest_collection_modifyitems(config, items):
+    """Tests that share a module-scoped fixture (a validated seed set, a recorded pipeline run,
+    a trained model) run on one xdist worker, which builds the fixture once: each module's such
+    tests are one ``xdist_group``, unless a test names its own group."""
+    for item in items:
+        info = getattr(item, "_fixtureinfo", None)     # pytest's; without it nothing is grouped
+        if info is None or item.get_closest_marker("xdist_group"):
+            continue
+        if any(defs and defs[-1].scope in _SHARED_SCOPES for defs in info.name2fixturedefs.values()):
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::")[0]))
