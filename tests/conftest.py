@@ -1,3 +1,5 @@
+import compileall
+import importlib.util
 import sys
 from pathlib import Path
 
@@ -27,6 +29,18 @@ def pytest_cmdline_main(config):
         config.option.numprocesses = DEFAULT_WORKERS
         if config.option.dist == "no":
             config.option.dist = DEFAULT_DIST
+
+
+def pytest_configure(config):
+    """Before any worker starts: the package's bytecode, once.  The sandbox worker process
+    cannot write it (RLIMIT_FSIZE is 0) and starts for every isolated call, and with
+    PYTHONDONTWRITEBYTECODE nothing else writes it, so each start compiled every module it
+    imports from source again; what compileall writes is what CPython writes by default."""
+    if hasattr(config, "workerinput"):
+        return
+    spec = importlib.util.find_spec("shapedsl")      # finds the package without importing it
+    for folder in spec.submodule_search_locations or ():
+        compileall.compile_dir(folder, quiet=1)
 
 
 @pytest.hookimpl(optionalhook=True)
