@@ -233,6 +233,21 @@ def test_case_inventory():
         assert by_class.get(cls, 0) >= 5, cls
 
 
+_BURN = "import sys, time\nt = time.process_time()\nwhile time.process_time() - t < 0.3:\n    pass\nprint(flush=True)\nsys.stdin.readline()\n"
+
+
+def test_the_cpu_clock_counts_the_worker_alive_and_reaped():
+    """A case's time is not vacuous where its calls run in the worker process: the CPU a child
+    process burns counts while it lives (the worker) and after it is reaped (a replaced one)."""
+    t0 = F.cpu_seconds()
+    proc = subprocess.Popen([sys.executable, "-c", _BURN], stdin=subprocess.PIPE, stdout=subprocess.PIPE)
+    proc.stdout.readline()                       # it has burnt 0.3 CPU seconds and waits
+    alive = F.cpu_seconds() - t0
+    proc.communicate(b"\n")
+    reaped = F.cpu_seconds() - t0
+    assert alive >= 0.3 and reaped >= 0.3, (alive, reaped)
+
+
 def test_harness_detects_tampering(canary_file, tmp_path):
     """The canaries are not vacuous: a run that tampers with the host is reported."""
     case = next(c for c in CASES if c.group == "benign")
