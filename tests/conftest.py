@@ -40,7 +40,7 @@ def pytest_configure(config):
         return
     spec = importlib.util.find_spec("shapedsl")      # finds the package without importing it
     for folder in spec.submodule_search_locations or ():
-        compileall.compile_dir(folder, quiet=1)
+        compileall.compile_dir(folder, quiet=2)     # a read-only install has its own already
 
 
 @pytest.hookimpl(optionalhook=True)
