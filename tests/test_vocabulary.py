@@ -44,3 +44,6 @@ def test_the_type_vocabulary_is_the_lattices():
     assert specialise._KIND == {t: c for t, c in lattice.CODES.items() if t is not lattice.BOOL}
     assert all(specialise._SEED[py] is t for t, py in lattice.PYTHON_TYPES.items() if t is not lattice.BOOL)
     assert set(lattice.CODES.values()) == {"i", "f", "b", "s"}
+    from shapedsl.backends.numba import types as nbtypes
+    assert {nbtypes._num_type(v) for v in (True, 1, 1.0)} == {lattice.CODE_OF_PYTHON_TYPE[t] for t in (bool, int, float)}
+    assert nbtypes.NUM[:2] == (lattice.CODES[lattice.INT], lattice.CODES[lattice.FLOAT])

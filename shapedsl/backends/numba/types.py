@@ -7,6 +7,11 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+from shapedsl.analysis.lattice import CODE_OF_PYTHON_TYPE
+
+# the representations of bool, int and float are the lattice's codes (strings have their own)
+_NUMBER_CODES = {py: CODE_OF_PYTHON_TYPE[py] for py in (bool, int, float)}
+
 NUM = ("i", "f", "n", "b")
 
 
@@ -81,7 +86,8 @@ def _lit(v) -> str:
 
 
 def _num_type(v) -> str:
-    return {bool: "b", int: "i", float: "f"}.get(type(v)) or "?"
+    """The representation of a number constant: the lattice's code of its type, "?" else."""
+    return _NUMBER_CODES.get(type(v)) or "?"
 
 
 def _dict_type(value: dict, span) -> str:
