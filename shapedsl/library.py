@@ -38,7 +38,6 @@ from shapedsl.runtime.programs import calls_from_trace
 from shapedsl.runtime.state import ModuleSnapshot
 from shapedsl.stdlib import prelude_source
 from shapedsl.values import Part
-from shapedsl.batch import run_batch
 from shapedsl.sampling import sample
 
 NO_DEFAULT = object()
@@ -313,6 +312,9 @@ class Library:
         x, y, z) with every parameter set (dicts; missing parameters take their defaults):
         a :class:`shapedsl.batch.Batch` of NumPy arrays (parts, offsets, ok) in frame-major
         order, equal to calling :meth:`call` on each, on the best available backend."""
+        # shapedsl.batch imports numpy: loaded on first use, so `import shapedsl` (the CLI, every
+        # sandbox worker start) stays without it
+        from shapedsl.batch import run_batch
         return run_batch(self, name, frames, paramsets, limits, backend)
 
     def sample(self, n: int, seed: int = 0, sampler: str = "sample_shape", frame=None, backend: str = "auto"):
